@@ -1,0 +1,31 @@
+/* caseini.h -- the case reader: a strict INI file -> sv_case.
+ *
+ * Format (see cases/case1.ini):
+ *   [case]       title = TEXT                          (optional)
+ *   [spacecraft] epsilon, length_ratio, r_v, J01, J02, J03
+ *   [slew]       alpha0, delta_alpha, delta_theta      (each with deg|rad)
+ *   [initial]    psi (deg|rad), dpsi, u, du
+ * Comments start with ';' or '#'.  Every key except title is required.
+ * Unknown sections or keys, duplicates, empty values, trailing garbage,
+ * non-finite numbers, missing or wrong units and out-of-range values are
+ * errors "FILE:LINE: KEY: reason".  Degree values are converted with
+ * sv_deg_to_rad(mode).  Returns 0 on success, -1 with err filled. */
+#ifndef SV_CASEINI_H
+#define SV_CASEINI_H
+
+#include "error.h"
+#include "params.h"
+
+/* Largest case file accepted, bytes. */
+#define SV_CASE_MAX_BYTES 65536
+
+int sv_case_read(const char *path, sv_radians_mode mode, sv_case *c, sv_error *err);
+
+/* Parse from memory (for tests and the fuzz target); name is used in messages. */
+int sv_case_parse(const char *name, const char *text, size_t len,
+                  sv_radians_mode mode, sv_case *c, sv_error *err);
+
+/* Check the physical ranges of a filled case (also used by sweep). */
+int sv_case_validate(const char *name, const sv_case *c, sv_error *err);
+
+#endif

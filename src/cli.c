@@ -1,0 +1,278 @@
+/* cli.c -- argument parsing and the subcommands (see cli.h). */
+#include "cli.h"
+#include "caseini.h"
+#include "integrator.h"
+#include "output.h"
+#include <errno.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *cmd;
+    const char *pos[4];
+    int npos;
+    sv_radians_mode rad;
+    const char *to;
+    long points;
+    double tol;
+    const char *stepper;
+    const char *out;
+    const char *format;
+    int ascii;
+} opts;
+
+static int die(const char *fmt, const char *a, const char *b)
+{
+    fputs("slewvop: ", stderr);
+    fprintf(stderr, fmt, a, b);
+    fputc('\n', stderr);
+    return 1;
+}
+
+static int fail(const sv_error *e)
+{
+    fprintf(stderr, "slewvop: %s\n", e->msg);
+    return 1;
+}
+
+/* ---- help texts ---- */
+
+static const char *help_main =
+    "usage: slewvop COMMAND [ARGS] [OPTIONS]\n"
+    "\n"
+    "Reproduces 'Analytical Solution of Attitude Motion for Spacecraft with a\n"
+    "Slewing Appendage': the exact pitch/vibration equations (12)-(15) and\n"
+    "Butenin's closed-form solution (40)-(53).\n"
+    "\n"
+    "commands:\n"
+    "  integrate CASE.ini   numerical solution of (12)-(15) as TSV\n"
+    "\n"
+    "'slewvop COMMAND --help' describes each command.\n";
+
+static const char *help_integrate =
+    "usage: slewvop integrate CASE.ini [--radians paper|exact]\n"
+    "         [--to slew|twelfth|orbit|THETA] [--points N] [--tol T]\n"
+    "         [--stepper rk8pd|rkf45|rkck|msadams|msbdf] [-o FILE]\n"
+    "\n"
+    "Integrates the exact equations (12)-(13) during the slew and (14)-(15)\n"
+    "after it with GSL's gsl_odeiv2 driver, split at theta = Delta theta.\n"
+    "Writes TSV: '# theta psi dpsi u du', then N rows at evenly spaced theta\n"
+    "from 0 to the end inclusive; psi is the total pitch (rad), theta the true\n"
+    "anomaly (rad), dpsi = d psi/d theta, u the first-mode coordinate.\n"
+    "\n"
+    "  --radians paper|exact  deg values rounded to 4-decimal radians as the\n"
+    "                         authors did (paper, default) or exact\n"
+    "  --to END               slew (Delta theta), twelfth (pi/6, default),\n"
+    "                         orbit (2 pi) or a number of radians > 0\n"
+    "  --points N             rows, N >= 2 (default 1001)\n"
+    "  --tol T                absolute and relative tolerance (default 1e-10)\n"
+    "  --stepper S            GSL stepper (default rk8pd)\n"
+    "  -o FILE                write FILE atomically instead of stdout\n";
+
+/* ---- option parsing ---- */
+
+typedef struct {
+    const char *name;
+    int has_value;
+} optspec;
+
+static int parse_long(const char *s, long *v)
+{
+    char *end;
+    errno = 0;
+    long x = strtol(s, &end, 10);
+    if (end == s || *end || errno)
+        return -1;
+    *v = x;
+    return 0;
+}
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    double x = strtod(s, &end);
+    if (end == s || *end || errno || !gsl_finite(x))
+        return -1;
+    *v = x;
+    return 0;
+}
+
+/* Returns 0 ok, 1 error printed, 2 help printed. */
+static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, const char *help, opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->cmd = argv[1];
+    o->rad = SV_RAD_PAPER;
+    o->points = 1001;
+    o->tol = SV_DEFAULT_TOL;
+    o->stepper = SV_DEFAULT_STEPPER;
+    o->to = "twelfth";
+    o->format = "paper";
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(help, stdout);
+            return 2;
+        }
+        if (a[0] == '-' && a[1] != '\0') {
+            char name[64];
+            const char *val = NULL;
+            const char *eq = strchr(a, '=');
+            size_t nl = eq ? (size_t)(eq - a) : strlen(a);
+            if (nl >= sizeof name)
+                nl = sizeof name - 1;
+            memcpy(name, a, nl);
+            name[nl] = '\0';
+            const optspec *sp = NULL;
+            for (const optspec *p = spec; p->name; p++)
+                if (strcmp(p->name, name) == 0)
+                    sp = p;
+            if (!sp)
+                return die("%s: unknown option '%s' (see --help)", o->cmd, name);
+            if (sp->has_value) {
+                if (eq)
+                    val = eq + 1;
+                else if (i + 1 < argc)
+                    val = argv[++i];
+                else
+                    return die("%s: %s: missing value", o->cmd, name);
+            } else if (eq) {
+                return die("%s: %s: takes no value", o->cmd, name);
+            }
+            if (strcmp(name, "--radians") == 0) {
+                if (strcmp(val, "paper") == 0) o->rad = SV_RAD_PAPER;
+                else if (strcmp(val, "exact") == 0) o->rad = SV_RAD_EXACT;
+                else return die("%s: --radians: '%s' is not paper or exact", o->cmd, val);
+            } else if (strcmp(name, "--to") == 0) {
+                o->to = val;
+            } else if (strcmp(name, "--points") == 0) {
+                long n;
+                if (parse_long(val, &n) || n < 2 || n > 100000000)
+                    return die("%s: --points: '%s' is not an integer from 2 to 1e8", o->cmd, val);
+                o->points = n;
+            } else if (strcmp(name, "--tol") == 0) {
+                double t;
+                if (parse_double(val, &t) || !(t > 0) || t >= 1)
+                    return die("%s: --tol: '%s' is not a number in (0, 1)", o->cmd, val);
+                o->tol = t;
+            } else if (strcmp(name, "--stepper") == 0) {
+                if (!sv_stepper_known(val))
+                    return die("%s: --stepper: unknown stepper '%s' (rk8pd, rkf45, rkck, msadams, msbdf)", o->cmd, val);
+                o->stepper = val;
+            } else if (strcmp(name, "-o") == 0) {
+                o->out = val;
+            } else if (strcmp(name, "--format") == 0) {
+                o->format = val;
+            } else if (strcmp(name, "--ascii") == 0) {
+                o->ascii = 1;
+            }
+        } else {
+            if (o->npos >= maxpos)
+                return die("%s: unexpected argument '%s' (see --help)", o->cmd, a);
+            o->pos[o->npos++] = a;
+        }
+    }
+    if (o->npos < maxpos)
+        return die("%s: missing argument%s (see --help)", o->cmd, maxpos > 1 ? "s" : "");
+    return 0;
+}
+
+/* Resolve --to against the case. */
+static int resolve_end(const opts *o, const sv_case *c, double *end)
+{
+    if (strcmp(o->to, "slew") == 0) *end = c->dtheta;
+    else if (strcmp(o->to, "twelfth") == 0) *end = M_PI / 6;
+    else if (strcmp(o->to, "orbit") == 0) *end = 2 * M_PI;
+    else {
+        double t;
+        if (parse_double(o->to, &t) || !(t > 0) || t > 1000 * M_PI)
+            return die("%s: --to: '%s' is not slew, twelfth, orbit or a number of radians in (0, 1000 pi]", o->cmd, o->to);
+        *end = t;
+    }
+    return 0;
+}
+
+static double *grid(double end, long n)
+{
+    double *t = malloc((size_t)n * sizeof *t);
+    if (!t)
+        return NULL;
+    for (long j = 0; j < n; j++)
+        t[j] = end * (double)j / (double)(n - 1);
+    t[n - 1] = end;
+    return t;
+}
+
+/* ---- integrate ---- */
+
+static int cmd_integrate(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
+                                   {"--stepper", 1}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_integrate, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    sv_case c;
+    sv_error e;
+    if (sv_case_read(o.pos[0], o.rad, &c, &e))
+        return fail(&e);
+    double end;
+    if (resolve_end(&o, &c, &end))
+        return 1;
+    double *t = grid(end, o.points);
+    double (*y)[4] = malloc((size_t)o.points * sizeof *y);
+    if (!t || !y) {
+        free(t);
+        free(y);
+        return die("%s: out of memory for %s points", o.cmd, "--points");
+    }
+    sv_integ_opts io = {o.stepper, o.tol};
+    int rc = 0;
+    if (sv_integrate(&c, &io, t, (size_t)o.points, y, NULL, &e)) {
+        char msg[1400];
+        snprintf(msg, sizeof msg, "%s: %s", o.pos[0], e.msg);
+        fprintf(stderr, "slewvop: %s\n", msg);
+        rc = 1;
+    } else {
+        sv_buf b;
+        sv_buf_init(&b);
+        sv_buf_state_table(&b, t, y, (size_t)o.points);
+        if (sv_buf_commit(&b, o.out, &e))
+            rc = fail(&e);
+        sv_buf_free(&b);
+    }
+    free(t);
+    free(y);
+    return rc;
+}
+
+/* ---- dispatch ---- */
+
+typedef struct {
+    const char *name;
+    int (*fn)(int, char **);
+} command;
+
+static const command commands[] = {
+    {"integrate", cmd_integrate},
+    {NULL, NULL},
+};
+
+int sv_cli_main(int argc, char **argv)
+{
+    gsl_set_error_handler_off();
+    if (argc < 2)
+        return fputs(help_main, stderr), 1;
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0)
+        return fputs(help_main, stdout), 0;
+    for (const command *c = commands; c->name; c++)
+        if (strcmp(c->name, argv[1]) == 0)
+            return c->fn(argc, argv);
+    fprintf(stderr, "slewvop: unknown command '%s' (see slewvop --help)\n", argv[1]);
+    return 1;
+}

@@ -1,0 +1,144 @@
+/* integrator.c -- gsl_odeiv2 driver over the two phases of the motion. */
+#include "integrator.h"
+#include "eom.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_odeiv2.h>
+#include <string.h>
+
+typedef struct {
+    sv_model m;
+    int after;            /* 0: (12)-(13), 1: (14)-(15) */
+    unsigned long evals, jac;
+    int bad;              /* singular mass matrix seen */
+} ode_ctx;
+
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+    ode_ctx *x = params;
+    double acc[2];
+    x->evals++;
+    int rc = x->after ? sv_eom_after(&x->m, y, acc) : sv_eom_slew(&x->m, t, y, acc);
+    if (rc) {
+        x->bad = 1;
+        return GSL_EBADFUNC;
+    }
+    dydt[0] = y[1];
+    dydt[1] = acc[0];
+    dydt[2] = y[3];
+    dydt[3] = acc[1];
+    for (int i = 0; i < 4; i++)
+        if (!gsl_finite(dydt[i]))
+            return GSL_EBADFUNC;
+    return GSL_SUCCESS;
+}
+
+/* Jacobian for the implicit msbdf stepper: forward differences of rhs. */
+static int jac(double t, const double y[], double *dfdy, double dfdt[], void *params)
+{
+    ode_ctx *x = params;
+    double f0[4], f1[4], yy[4];
+    x->jac++;
+    if (rhs(t, y, f0, params) != GSL_SUCCESS)
+        return GSL_EBADFUNC;
+    for (int j = 0; j < 4; j++) {
+        memcpy(yy, y, sizeof yy);
+        double h = GSL_SQRT_DBL_EPSILON * GSL_MAX_DBL(1.0, fabs(y[j]));
+        yy[j] += h;
+        if (rhs(t, yy, f1, params) != GSL_SUCCESS)
+            return GSL_EBADFUNC;
+        for (int i = 0; i < 4; i++)
+            dfdy[i * 4 + j] = (f1[i] - f0[i]) / h;
+    }
+    double ht = GSL_SQRT_DBL_EPSILON * GSL_MAX_DBL(1.0, fabs(t));
+    if (rhs(t + ht, y, f1, params) != GSL_SUCCESS)
+        return GSL_EBADFUNC;
+    for (int i = 0; i < 4; i++)
+        dfdt[i] = (f1[i] - f0[i]) / ht;
+    return GSL_SUCCESS;
+}
+
+static const gsl_odeiv2_step_type *step_type(const char *name)
+{
+    if (!name || strcmp(name, "rk8pd") == 0) return gsl_odeiv2_step_rk8pd;
+    if (strcmp(name, "rkf45") == 0) return gsl_odeiv2_step_rkf45;
+    if (strcmp(name, "rkck") == 0) return gsl_odeiv2_step_rkck;
+    if (strcmp(name, "msadams") == 0) return gsl_odeiv2_step_msadams;
+    if (strcmp(name, "msbdf") == 0) return gsl_odeiv2_step_msbdf;
+    return NULL;
+}
+
+int sv_stepper_known(const char *name) { return step_type(name) != NULL; }
+
+/* Advance y from *t to t1 with one phase's system. */
+static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, double y[4], sv_error *err)
+{
+    if (t1 <= *t)
+        return 0;
+    int st = gsl_odeiv2_driver_apply(d, t, t1, y);
+    if (st != GSL_SUCCESS) {
+        if (x->bad)
+            return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: singular mass matrix of (%s)",
+                           *t, x->after ? "14)-(15" : "12)-(13");
+        return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: %s (GSL status %d)",
+                       *t, gsl_strerror(st), st);
+    }
+    for (int i = 0; i < 4; i++)
+        if (!gsl_finite(y[i]))
+            return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: non-finite state", *t);
+    return 0;
+}
+
+int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
+                 double (*out)[4], sv_integ_stats *stats, sv_error *err)
+{
+    const gsl_odeiv2_step_type *T = step_type(o->stepper);
+    if (!T)
+        return sv_fail(err, NULL, 0, "--stepper", "unknown stepper '%s'", o->stepper);
+    if (!(o->tol > 0) || !gsl_finite(o->tol))
+        return sv_fail(err, NULL, 0, "--tol", "tolerance must be a positive number");
+    ode_ctx x;
+    memset(&x, 0, sizeof x);
+    sv_model_init(&x.m, c);
+    gsl_odeiv2_system sys = {rhs, jac, 4, &x};
+    double y[4] = {c->psi_init, c->dpsi_init, c->u_init, c->du_init};
+    double t = 0.0;
+    double h0 = GSL_MIN_DBL(1e-3, c->dtheta / 100);
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
+    if (!d)
+        return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
+    gsl_odeiv2_driver_set_nmax(d, 50000000);
+    unsigned long steps = 0, failed = 0;
+    int rc = 0;
+    for (size_t j = 0; j < n && rc == 0; j++) {
+        double tj = theta[j];
+        if (!x.after && tj > c->dtheta) {
+            rc = advance(d, &x, &t, c->dtheta, y, err);
+            if (rc)
+                break;
+            /* end of the slew: switch to (14)-(15) with a fresh driver */
+            steps += d->e->count;
+            failed += d->e->failed_steps;
+            gsl_odeiv2_driver_free(d);
+            x.after = 1;
+            t = c->dtheta;
+            d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
+            if (!d)
+                return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
+            gsl_odeiv2_driver_set_nmax(d, 50000000);
+        }
+        rc = advance(d, &x, &t, tj, y, err);
+        if (rc == 0)
+            memcpy(out[j], y, sizeof y);
+    }
+    steps += d->e->count;
+    failed += d->e->failed_steps;
+    gsl_odeiv2_driver_free(d);
+    if (stats) {
+        stats->steps = steps;
+        stats->failed = failed;
+        stats->evals = x.evals;
+        stats->jac = x.jac;
+    }
+    return rc;
+}

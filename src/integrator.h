@@ -1,0 +1,39 @@
+/* integrator.h -- numerical solution of the exact equations (12)-(15)
+ * with GSL's gsl_odeiv2 driver.
+ *
+ * Contract: sv_integrate starts from the case's initial state at theta = 0
+ * and returns the state {psi, psi', u, u'} at each requested theta (ascending,
+ * >= 0).  (12)-(13) are integrated on [0, Dtheta] and (14)-(15) after it;
+ * the integration is split at theta = Dtheta so that no step crosses the end
+ * of the slew.  Absolute and relative tolerance are both opts->tol.  Any
+ * driver failure or non-finite state is an error naming theta and the GSL
+ * reason; out is then unspecified. */
+#ifndef SV_INTEGRATOR_H
+#define SV_INTEGRATOR_H
+
+#include "error.h"
+#include "params.h"
+#include <stddef.h>
+
+typedef struct {
+    const char *stepper; /* rk8pd (default), rkf45, rkck, msadams, msbdf */
+    double tol;          /* default 1e-10 */
+} sv_integ_opts;
+
+typedef struct {
+    unsigned long steps;  /* accepted + rejected steps reported by gsl_odeiv2_evolve */
+    unsigned long failed; /* rejected steps */
+    unsigned long evals;  /* right-hand side evaluations */
+    unsigned long jac;    /* Jacobian evaluations (msbdf) */
+} sv_integ_stats;
+
+#define SV_DEFAULT_TOL 1e-10
+#define SV_DEFAULT_STEPPER "rk8pd"
+
+/* Returns 1 if name is a known stepper. */
+int sv_stepper_known(const char *name);
+
+int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
+                 double (*out)[4], sv_integ_stats *stats, sv_error *err);
+
+#endif

@@ -1,0 +1,32 @@
+/* output.h -- outputs built in memory, then written whole.
+ *
+ * Contract: commands append everything to an sv_buf; only after the whole
+ * result is computed does sv_buf_commit write it, to stdout or atomically to
+ * a file (temporary file in the same folder, then rename), so a failure
+ * never leaves half-written output.  sv_buf_printf aborts on out of memory. */
+#ifndef SV_OUTPUT_H
+#define SV_OUTPUT_H
+
+#include "error.h"
+#include <stddef.h>
+
+typedef struct {
+    char *data;
+    size_t len, cap;
+} sv_buf;
+
+void sv_buf_init(sv_buf *b);
+void sv_buf_free(sv_buf *b);
+void sv_buf_printf(sv_buf *b, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+void sv_buf_puts(sv_buf *b, const char *s);
+/* path NULL or "-": stdout. */
+int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err);
+
+/* The state table "# theta psi dpsi u du", 17 significant digits. */
+void sv_buf_state_table(sv_buf *b, const double *theta, double (*y)[4], size_t n);
+
+#endif

@@ -1,0 +1,55 @@
+/* params.h -- the physical parameters of one case, in the paper's symbols.
+ *
+ * Contract: an sv_case holds every value of a case file, angles already in
+ * radians as used (after the --radians conversion).  sv_consts holds the
+ * derived constants of Section 3: k = eps/(1+eps), eps3, eps4 (after (13)),
+ * beta1, beta2 (integrals of the mode shape (2)).  Nothing here allocates. */
+#ifndef SV_PARAMS_H
+#define SV_PARAMS_H
+
+#define SV_TITLE_MAX 256
+
+typedef enum { SV_RAD_PAPER = 0, SV_RAD_EXACT = 1 } sv_radians_mode;
+
+typedef struct {
+    char title[SV_TITLE_MAX];
+    double eps;      /* epsilon = m1/m0 */
+    double eps_l;    /* epsilon_l = l/L */
+    double r_v;      /* beam stiffness, cycles per orbit */
+    double J01, J02, J03; /* J~0i = J0i/(m0 L^2) */
+    double alpha0;   /* initial beam angle, rad */
+    double dalpha;   /* slew range Delta alpha, rad */
+    double dtheta;   /* slew duration Delta theta, rad of true anomaly */
+    double psi_init, dpsi_init, u_init, du_init; /* state at theta = 0 */
+    /* the values as written in the file, in degrees where the file used deg
+       (for the paper-format header); NAN-free: copied from the file */
+    double alpha0_deg, dalpha_deg, dtheta_deg;
+    int alpha0_is_deg, dalpha_is_deg, dtheta_is_deg, psi_is_deg;
+    double psi_written; /* psi in the unit the file wrote */
+} sv_case;
+
+typedef struct {
+    double k;      /* eps/(1+eps) */
+    double eps3;   /* 1/3 - eps/(4(1+eps))       (after (13)) */
+    double eps4;   /* beta2 - eps beta1/(2(1+eps)) (after (13)) */
+    double beta1;  /* int_0^1 Psi1 = 0.7830       (after (13)) */
+    double beta2;  /* int_0^1 xi Psi1 = 0.5688    (after (13)) */
+} sv_consts;
+
+/* The paper's printed values of beta1, beta2 (Section 3, after (13)). */
+#define SV_BETA1 0.7830
+#define SV_BETA2 0.5688
+/* The mode-shape constants of (2). */
+#define SV_LAMBDA1 1.8751
+#define SV_SIGMA1 0.7341
+
+void sv_consts_init(const sv_case *c, sv_consts *k);
+
+/* Degrees to radians: exactly, or rounded to 4 decimals as the authors did
+   (paper-notes rule 1). */
+double sv_deg_to_rad(double deg, sv_radians_mode mode);
+
+/* End of the slew, alpha_f = alpha0 + Delta alpha. */
+double sv_alpha_f(const sv_case *c);
+
+#endif
