@@ -1,6 +1,8 @@
 /* cli.c -- argument parsing and the subcommands (see cli.h). */
 #include "cli.h"
+#include "butenin.h"
 #include "caseini.h"
+#include "printer.h"
 #include "integrator.h"
 #include "output.h"
 #include <errno.h>
@@ -22,6 +24,7 @@ typedef struct {
     const char *out;
     const char *format;
     int ascii;
+    int linear;
 } opts;
 
 static int die(const char *fmt, const char *a, const char *b)
@@ -49,6 +52,8 @@ static const char *help_main =
     "\n"
     "commands:\n"
     "  integrate CASE.ini   numerical solution of (12)-(15) as TSV\n"
+    "  solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex\n"
+    "  analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV\n"
     "\n"
     "'slewvop COMMAND --help' describes each command.\n";
 
@@ -71,6 +76,33 @@ static const char *help_integrate =
     "  --tol T                absolute and relative tolerance (default 1e-10)\n"
     "  --stepper S            GSL stepper (default rk8pd)\n"
     "  -o FILE                write FILE atomically instead of stdout\n";
+
+static const char *help_solve =
+    "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex]\n"
+    "         [--ascii] [-o FILE]\n"
+    "\n"
+    "Derives Butenin's variation-of-parameters solution (Sections 4-5): psi0\n"
+    "(17), C11..C24 (22), (27), the forcing table (30)-(31), omega_p, omega_v,\n"
+    "alpha_p, alpha_v (41)-(43), A1i, A2i (44)-(45), the initial amplitudes,\n"
+    "F1..G4 (49), the rates (50); after the slew psi0*, C*, D23*, A13*, A23*\n"
+    "(53) and the free amplitudes from the state at theta = Delta theta.\n"
+    "\n"
+    "  --format paper  the closed forms (51), (52) as Section 6 prints them\n"
+    "                  (default; 4 decimals, Unicode; --ascii for plain ASCII)\n"
+    "  --format json   every coefficient (keys: inputs, during, after)\n"
+    "  --format tex    coefficient tables and closed forms as LaTeX fragments\n"
+    "  --radians       as for integrate (default paper)\n"
+    "  -o FILE         write FILE atomically instead of stdout\n";
+
+static const char *help_analytic =
+    "usage: slewvop analytic CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
+    "         [--linear] [-o FILE]\n"
+    "\n"
+    "Evaluates the closed form (51) during and (52) after the slew; the same\n"
+    "TSV layout as integrate ('# theta psi dpsi u du'; dpsi, du the exact\n"
+    "theta-derivatives of the closed form).  --linear evaluates the linear\n"
+    "solution (40) instead (no variation-of-parameters corrections).\n"
+    "  --to, --points, --radians, -o  as for integrate\n";
 
 /* ---- option parsing ---- */
 
@@ -169,6 +201,8 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 o->format = val;
             } else if (strcmp(name, "--ascii") == 0) {
                 o->ascii = 1;
+            } else if (strcmp(name, "--linear") == 0) {
+                o->linear = 1;
             }
         } else {
             if (o->npos >= maxpos)
@@ -251,6 +285,84 @@ static int cmd_integrate(int argc, char **argv)
     return rc;
 }
 
+/* ---- solve, analytic ---- */
+
+/* Read the case and solve; on failure prints the message and returns 1. */
+static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
+{
+    sv_error e;
+    if (sv_case_read(o->pos[0], o->rad, c, &e))
+        return fail(&e);
+    sv_solve_opts so = {SV_STATE_VELOCITY};
+    if (sv_solve(c, &so, s, &e) || sv_solution_check_finite(s, &e)) {
+        fprintf(stderr, "slewvop: %s: %s\n", o->pos[0], e.msg);
+        return 1;
+    }
+    return 0;
+}
+
+static int cmd_solve(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"--ascii", 0}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_solve, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    if (strcmp(o.format, "paper") && strcmp(o.format, "json") && strcmp(o.format, "tex"))
+        return die("%s: --format: '%s' is not paper, json or tex", o.cmd, o.format);
+    sv_case c;
+    static sv_solution s;
+    if (load_and_solve(&o, &c, &s))
+        return 1;
+    sv_buf b;
+    sv_buf_init(&b);
+    if (strcmp(o.format, "json") == 0)
+        sv_print_json(&b, &s, o.rad);
+    else if (strcmp(o.format, "tex") == 0)
+        sv_print_tex(&b, &s, o.rad);
+    else
+        sv_print_paper(&b, &s, o.rad, o.ascii);
+    sv_error e;
+    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
+    sv_buf_free(&b);
+    return rc;
+}
+
+static int cmd_analytic(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--linear", 0},
+                                   {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_analytic, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    sv_case c;
+    static sv_solution s;
+    if (load_and_solve(&o, &c, &s))
+        return 1;
+    double end;
+    if (resolve_end(&o, &c, &end))
+        return 1;
+    double *t = grid(end, o.points);
+    double (*y)[4] = malloc((size_t)o.points * sizeof *y);
+    if (!t || !y) {
+        free(t);
+        free(y);
+        return die("%s: out of memory for %s points", o.cmd, "--points");
+    }
+    for (long j = 0; j < o.points; j++)
+        (o.linear ? sv_linear_form : sv_closed_form)(&s, t[j], y[j]);
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_buf_state_table(&b, t, y, (size_t)o.points);
+    sv_error e;
+    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
+    sv_buf_free(&b);
+    free(t);
+    free(y);
+    return rc;
+}
+
 /* ---- dispatch ---- */
 
 typedef struct {
@@ -260,6 +372,8 @@ typedef struct {
 
 static const command commands[] = {
     {"integrate", cmd_integrate},
+    {"solve", cmd_solve},
+    {"analytic", cmd_analytic},
     {NULL, NULL},
 };
 

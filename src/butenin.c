@@ -1,0 +1,504 @@
+/* butenin.c -- the variation-of-parameters solution (17)-(53).
+ * Symbols as in the paper: k = eps/(1+eps), el = eps_l, e3 = eps3,
+ * e4 = eps4, b1 = beta1, b2 = beta2, w = Dalpha/Dtheta, Om = 2pi/Dtheta.
+ * Errata applied (paper-notes, "Equation errata"): (25)/(32) use
+ * (J02 - J01 + k); (31) D14, D16, D18, D19 carry eps eps_l, D15 is
+ * -eps eps_l^2 eps3 2pi Dalpha/Dtheta^2, D26 has beta1; (32) has eps_l (not
+ * eps_l^2) in k eps_l sin(alpha) alpha' psi~'; (33) reads
+ * sin(alpha)(2psi~' + alpha' psi~' + psi~'^2); (43) has omega_p in the
+ * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22". */
+#include "butenin.h"
+#include "slew.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_poly.h>
+#include <string.h>
+
+/* ---------- slew averages (18)-(20) ---------- */
+
+typedef struct {
+    double s, c, s2, c2; /* averages of sin a, cos a, sin 2a, cos 2a */
+} averages;
+
+/* (18), (19) during the slew (a uniform in [alpha0, alpha_f]); (20) after. */
+static void slew_averages(const sv_case *c, int after, averages *av)
+{
+    double a0 = c->alpha0, af = sv_alpha_f(c), da = c->dalpha;
+    if (after || fabs(da) < 1e-12) {
+        double a = after ? af : a0;
+        av->s = sin(a); av->c = cos(a); av->s2 = sin(2 * a); av->c2 = cos(2 * a);
+        return;
+    }
+    av->s = (cos(a0) - cos(af)) / da;                 /* (18) */
+    av->c = (sin(af) - sin(a0)) / da;                 /* (19) */
+    av->s2 = (cos(2 * a0) - cos(2 * af)) / (2 * da);  /* (18) for 2 alpha */
+    av->c2 = (sin(2 * af) - sin(2 * a0)) / (2 * da);  /* (19) for 2 alpha */
+}
+
+/* averages of cos(2 psi0 + a) and cos 2(psi0 + a), as used in (27) */
+static void phase_averages(const sv_case *c, int after, double psi0, double *A, double *B)
+{
+    double a0 = c->alpha0, af = sv_alpha_f(c), da = c->dalpha;
+    if (after || fabs(da) < 1e-12) {
+        double a = after ? af : a0;
+        *A = cos(2 * psi0 + a);
+        *B = cos(2 * psi0 + 2 * a);
+        return;
+    }
+    *A = (sin(2 * psi0 + af) - sin(2 * psi0 + a0)) / da;
+    *B = (sin(2 * psi0 + 2 * af) - sin(2 * psi0 + 2 * a0)) / (2 * da);
+}
+
+/* ---------- (17) and the C matrices (22), (27), (35)-(37) ---------- */
+
+static void coefficients(const sv_case *c, const sv_consts *K, int after, sv_linear *L)
+{
+    const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4;
+    const double b1 = K->beta1, b2 = K->beta2, dJ = c->J02 - c->J01;
+    averages av;
+    slew_averages(c, after, &av);
+    /* (17): tan 2psi0 = -num/den; atan2 picks the branch with C13 > 0 */
+    double num = k * el * av.s + e * el * el * e3 * av.s2;
+    double den = dJ + k * (1 + el * av.c) + e * el * el * e3 * av.c2;
+    L->psi0 = 0.5 * atan2(-num, den);
+    double A, B;
+    phase_averages(c, after, L->psi0, &A, &B);
+    /* (22) / (35) */
+    L->C11 = c->J03 + e * e3 * el * el + k * (1 + el * av.c);
+    L->C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
+    L->C21 = b1 / (1 + e) + el * (b2 - k * b1);
+    L->C22 = 0.5 * el * (1 - k * b1 * b1);
+    /* (27) / (36)-(37) */
+    L->C13 = 3 * ((dJ + k) * cos(2 * L->psi0) + k * el * A + e * el * el * e3 * B);
+    L->C14 = 1.5 * (k * el * b1 * A + e * el * el * e4 * B);
+    L->C23 = 3 * (b1 / (1 + e) * A + el * e4 * B);
+    L->C24 = 0.5 * el * c->r_v * c->r_v;
+}
+
+/* ---------- (41)-(43), (48) ---------- */
+
+int sv_linear_modes(sv_linear *L, sv_error *err)
+{
+    L->detM = L->C11 * L->C22 - L->C12 * L->C21;
+    double scale = fabs(L->C11 * L->C22) + fabs(L->C12 * L->C21);
+    if (!(fabs(L->detM) > 1e-12 * scale))
+        return sv_fail(err, NULL, 0, "C11C22-C12C21", "mass matrix determinant vanishes (%.6g)", L->detM);
+    /* det(K - w^2 M) = detM w^4 - b w^2 + c0 = 0 */
+    double b = L->C11 * L->C24 + L->C13 * L->C22 - L->C12 * L->C23 - L->C14 * L->C21;
+    double c0 = L->C13 * L->C24 - L->C14 * L->C23;
+    double disc = b * b - 4 * L->detM * c0;
+    if (!(disc > 0))
+        return sv_fail(err, NULL, 0, "discriminant", "of (41)-(42) is not positive (%.6g): no two distinct modes", disc);
+    double x0, x1;
+    int n = gsl_poly_solve_quadratic(L->detM, -b, c0, &x0, &x1);
+    if (n != 2)
+        return sv_fail(err, NULL, 0, "omega^2", "(41)-(42) have no two real roots");
+    if (!(x0 > 0))
+        return sv_fail(err, NULL, 0, "omega_p^2", "is %.6g <= 0: the pitch mode is not oscillatory (unstable equilibrium)", x0);
+    L->omega_p = sqrt(x0);                                        /* (41) */
+    L->omega_v = sqrt(x1);                                        /* (42) */
+    double dp = L->C13 - x1 * L->C11, dv = L->C24 - x0 * L->C22;
+    if (fabs(dp) < 1e-14 * (fabs(L->C13) + fabs(x1 * L->C11)) || fabs(dv) < 1e-14 * (fabs(L->C24) + fabs(x0 * L->C22)))
+        return sv_fail(err, NULL, 0, "alpha_p/alpha_v", "(43) denominator vanishes (%.6g, %.6g)", dp, dv);
+    L->alpha_p = -(L->C14 - x1 * L->C12) / dp;                    /* (43) */
+    L->alpha_v = -(L->C23 - x0 * L->C21) / dv;                    /* (43), corrected */
+    L->Delta = L->detM * (1 - L->alpha_p * L->alpha_v);           /* (48) */
+    if (!(fabs(1 - L->alpha_p * L->alpha_v) > 1e-12))
+        return sv_fail(err, NULL, 0, "1-alpha_p*alpha_v", "(48) vanishes (%.6g): modes not independent",
+                       1 - L->alpha_p * L->alpha_v);
+    return 0;
+}
+
+/* ---------- (44)-(45) ---------- */
+
+void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f)
+{
+    double w2 = f->omega * f->omega;
+    double a = L->C13 - w2 * L->C11, b = L->C14 - w2 * L->C12;
+    double c = L->C23 - w2 * L->C21, d = L->C24 - w2 * L->C22;
+    f->Delta = a * d - b * c;
+    f->A1 = (f->D1 * d - f->D2 * b) / f->Delta;   /* (44) */
+    f->A2 = (a * f->D2 - c * f->D1) / f->Delta;   /* (45) */
+}
+
+/* ---------- (30)-(31) ---------- */
+
+static void forcing_table(const sv_case *c, const sv_consts *K, double psi0, sv_forcing f[SV_NFORCE])
+{
+    const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
+    const double w = c->dalpha / c->dtheta, Om = 2 * M_PI / c->dtheta, a0 = c->alpha0;
+    const double kb = b1 / (1 + e), dJ = c->J02 - c->J01;
+    const double pd = M_PI / c->dtheta;
+    sv_forcing t[SV_NFORCE] = {
+        /* i  omega        gamma              D1                                D2 */
+        {3, 0.0,     2 * psi0,          -1.5 * (dJ + k),                  0.0,                    0, 0, 0},
+        {4, w,       a0,                k * el * w * (1 + 0.75 * w),      -kb * (1.5 + w),        0, 0, 0},
+        {5, Om,      0.0,               -e * el * el * e3 * Om * w,       -el * e4 * Om * w,      0, 0, 0},
+        {6, w,       2 * psi0 + a0,     -1.5 * k * el,                    -1.5 * kb,              0, 0, 0},
+        {7, 2 * w,   2 * (psi0 + a0),   -1.5 * e * el * el * e3,          -1.5 * el * e4,         0, 0, 0},
+        {8, Om + w,  a0,                -0.5 * k * el * w * (1 + w + pd), 0.5 * kb * w,           0, 0, 0},
+        {9, Om - w,  -a0,               0.5 * k * el * w * (1 + w - pd),  -0.5 * kb * w,          0, 0, 0},
+    };
+    memcpy(f, t, sizeof t);
+}
+
+/* ---------- the linear solution (40) and its derivatives ---------- */
+
+typedef struct {
+    double p, dp, ddp, u, du, ddu; /* psi~, psi~', psi~'', u, u', u'' */
+} lin_state;
+
+/* (40) with amplitudes ap, av and phases taup, tauv already formed. */
+static void modal_sum(const sv_linear *L, double ap, double taup, double av, double tauv, lin_state *s)
+{
+    double sp = sin(taup), cp = cos(taup), sv = sin(tauv), cv = cos(tauv);
+    double wp = L->omega_p, wv = L->omega_v;
+    s->p = ap * sp + L->alpha_p * av * sv;
+    s->dp = ap * wp * cp + L->alpha_p * av * wv * cv;
+    s->ddp = -ap * wp * wp * sp - L->alpha_p * av * wv * wv * sv;
+    s->u = L->alpha_v * ap * sp + av * sv;
+    s->du = L->alpha_v * ap * wp * cp + av * wv * cv;
+    s->ddu = -L->alpha_v * ap * wp * wp * sp - av * wv * wv * sv;
+}
+
+static void add_forced(const sv_forcing f[SV_NFORCE], double th, lin_state *s)
+{
+    for (int i = 0; i < SV_NFORCE; i++) {
+        double ph = f[i].omega * th + f[i].gamma, sn = sin(ph), cs = cos(ph), w = f[i].omega;
+        s->p += f[i].A1 * sn;  s->dp += f[i].A1 * w * cs;  s->ddp -= f[i].A1 * w * w * sn;
+        s->u += f[i].A2 * sn;  s->du += f[i].A2 * w * cs;  s->ddu -= f[i].A2 * w * w * sn;
+    }
+}
+
+/* Invert (40) at one theta: given the free part x = psi~ - forced, y = u -
+ * forced and their velocities, find A_p, tau_p, A_v, tau_v (velocity form). */
+static int invert_modes(const sv_linear *L, double x, double y, double xd, double yd,
+                        double *Ap, double *taup, double *Av, double *tauv, sv_error *err)
+{
+    double det = 1 - L->alpha_p * L->alpha_v;
+    if (!(fabs(det) > 1e-12))
+        return sv_fail(err, NULL, 0, "1-alpha_p*alpha_v", "vanishes (%.6g)", det);
+    double Sp = (x - L->alpha_p * y) / det, Sv = (y - L->alpha_v * x) / det;
+    double Cp = (xd - L->alpha_p * yd) / det / L->omega_p, Cv = (yd - L->alpha_v * xd) / det / L->omega_v;
+    *Ap = hypot(Sp, Cp);
+    *Av = hypot(Sv, Cv);
+    *taup = (*Ap > 0) ? atan2(Sp, Cp) : 0.0;
+    *tauv = (*Av > 0) ? atan2(Sv, Cv) : 0.0;
+    return 0;
+}
+
+/* ---------- f, g (32)-(33) ---------- */
+
+static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, double a, double da, double dda,
+                    const lin_state *x, double *f, double *g)
+{
+    const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
+    const double dJ = c->J02 - c->J01, kb = b1 / (1 + e);
+    const double s = sin(a), co = cos(a);
+    const double s1 = sin(2 * psi0 + a), c1 = cos(2 * psi0 + a), sA = sin(2 * psi0 + 2 * a), cA = cos(2 * psi0 + 2 * a);
+    const double p = x->p, dp = x->dp, ddp = x->ddp, u = x->u, du = x->du;
+    double V = k * el * b1 * s1 + e * el * el * e4 * sA;
+    double S0 = dJ * sin(2 * psi0) + k * sin(2 * psi0) + k * el * s1 + e * el * el * e3 * sA;
+    double U = k * el * b1 * c1 + e * el * el * e4 * cA;
+    double W = (dJ + k) * cos(2 * psi0) + k * el * c1 + e * el * el * e3 * cA;
+    /* (32) */
+    *f = 3 * V * p * u + 3 * S0 * p * p + 3 * U * p * p * u + 2 * W * p * p * p
+       + k * el * s * da * dp
+       + k * el * b1 * ((1 + da / 2) * co * da + 0.5 * s * dda + s * ddp) * u
+       + k * el * b1 * (1 + da / 2 + dp) * s * du
+       + k * el * b1 * co * da * dp * u;
+    /* (33) */
+    double S2 = kb * s1 + el * e4 * sA, W2 = kb * c1 + el * e4 * cA;
+    *g = 3 * S2 * p * p + 2 * W2 * p * p * p - kb * s * (2 * dp + da * dp + dp * dp);
+}
+
+void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
+{
+    const sv_during *d = &s->d;
+    lin_state x;
+    modal_sum(&d->lin, d->A_p0, d->lin.omega_p * th + d->gamma_p0, d->A_v0, d->lin.omega_v * th + d->gamma_v0, &x);
+    add_forced(d->f, th, &x);
+    sv_slew_state st;
+    sv_slew_eval(&s->c, th, &st);
+    /* alpha linearised as in (29); alpha', alpha'' from (28) */
+    fg_eval(&s->c, &s->k, d->lin.psi0, sv_slew_alpha_linear(&s->c, th), st.da, st.dda, &x, f, g);
+}
+
+/* ---------- (49): averages over the slew by GSL quadrature ---------- */
+
+typedef struct {
+    const sv_solution *s;
+    int which; /* 0..3: f sin t1, f cos t1, f sin t2, f cos t2; 4..7: same for g */
+} avg_ctx;
+
+static double avg_integrand(double th, void *p)
+{
+    const avg_ctx *a = p;
+    const sv_during *d = &a->s->d;
+    double f, g;
+    sv_fg_during(a->s, th, &f, &g);
+    double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
+    int j = a->which & 3;
+    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t2) : cos(t2);
+    return (a->which < 4 ? f : g) * w;
+}
+
+static int slew_averages_FG(sv_solution *s, sv_error *err)
+{
+    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+    if (!ws)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    int rc = 0;
+    for (int j = 0; j < 8 && rc == 0; j++) {
+        avg_ctx a = {s, j};
+        gsl_function F = {avg_integrand, &a};
+        double r, er;
+        int st = gsl_integration_qag(&F, 0, s->c.dtheta, 1e-14, 1e-11, 1000, GSL_INTEG_GAUSS61, ws, &r, &er);
+        if (st == GSL_EROUND && er <= 1e-12 * (1 + fabs(r)))
+            st = GSL_SUCCESS; /* the requested accuracy is at round-off level */
+        if (st || !gsl_finite(r))
+            rc = sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of (49) failed: %s", gsl_strerror(st));
+        (j < 4 ? s->d.F : s->d.G)[j & 3] = r / s->c.dtheta;
+    }
+    gsl_integration_workspace_free(ws);
+    return rc;
+}
+
+/* ---------- (50) ---------- */
+
+static void rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
+                  double *dAp, double *dgp, double *dAv, double *dgv)
+{
+    double P = L->C22 + L->alpha_p * L->C21, Q = L->C12 + L->alpha_p * L->C11;
+    double R = L->C21 + L->alpha_v * L->C22, S = L->C11 + L->alpha_v * L->C12;
+    *dAp = (P * F[1] - Q * G[1]) / (L->Delta * L->omega_p);
+    *dgp = Ap > 0 ? -(P * F[0] - Q * G[0]) / (L->Delta * L->omega_p * Ap) : 0.0;
+    *dAv = -(R * F[3] - S * G[3]) / (L->Delta * L->omega_v);
+    *dgv = Av > 0 ? (R * F[2] - S * G[2]) / (L->Delta * L->omega_v * Av) : 0.0;
+}
+
+/* ---------- after the slew: phase averages of f*, g* (38)-(39) ---------- */
+
+typedef struct {
+    const sv_solution *s;
+    const sv_after *a;
+    int which;
+    double t2;
+    const gsl_integration_glfixed_table *tab;
+} tor_ctx;
+
+static void fg_after(const sv_solution *s, const sv_after *A, double t1, double t2, double *f, double *g)
+{
+    const sv_case *c = &s->c;
+    const sv_consts *K = &s->k;
+    const sv_linear *L = &A->lin;
+    const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
+    const double dJ = c->J02 - c->J01, kb = b1 / (1 + e), af = sv_alpha_f(c), ps = L->psi0;
+    lin_state x;
+    modal_sum(L, A->A_p, t1, A->A_v, t2, &x);
+    x.p += A->A13;
+    x.u += A->A23;
+    double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
+    double V = k * el * b1 * s1 + e * el * el * e4 * sA;
+    double U = k * el * b1 * c1 + e * el * el * e4 * cA;
+    double W = (dJ + k) * cos(2 * ps) + k * el * c1 + e * el * el * e3 * cA;
+    /* (38) */
+    *f = 3 * V * x.p * x.u + 3 * U * x.p * x.p * x.u + 2 * W * x.p * x.p * x.p
+       + k * el * b1 * sin(af) * (x.du + x.dp * x.du + x.ddp * x.u);
+    /* (39) */
+    double S2 = kb * s1 + el * e4 * sA, W2 = kb * c1 + el * e4 * cA;
+    *g = 3 * S2 * x.p * x.p + 2 * W2 * x.p * x.p * x.p - kb * sin(af) * (2 * x.dp + x.dp * x.dp);
+}
+
+static double tor_inner(double t1, void *p)
+{
+    const tor_ctx *t = p;
+    double f, g;
+    fg_after(t->s, t->a, t1, t->t2, &f, &g);
+    int j = t->which & 3;
+    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t->t2) : cos(t->t2);
+    return (t->which < 4 ? f : g) * w;
+}
+
+static double tor_outer(double t2, void *p)
+{
+    tor_ctx *t = p;
+    t->t2 = t2;
+    gsl_function F = {tor_inner, t};
+    return gsl_integration_glfixed(&F, 0, 2 * M_PI, t->tab);
+}
+
+/* Averages over both free phases tau1, tau2 in [0, 2pi)^2 (the long-time
+ * average for incommensurate omega_p, omega_v).  f*, g* are trigonometric
+ * polynomials of degree <= 4 in each phase, so a 32-point Gauss-Legendre
+ * rule per dimension (exact for algebraic degree 63) is accurate to
+ * round-off. */
+static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
+{
+    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(32);
+    if (!tab)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    for (int j = 0; j < 8; j++) {
+        tor_ctx t = {s, A, j, 0, tab};
+        gsl_function F = {tor_outer, &t};
+        double r = gsl_integration_glfixed(&F, 0, 2 * M_PI, tab);
+        (j < 4 ? A->F : A->G)[j & 3] = r / (4 * M_PI * M_PI);
+    }
+    gsl_integration_glfixed_table_free(tab);
+    return 0;
+}
+
+/* ---------- after the slew, from a start state at Dtheta ---------- */
+
+static int solve_after(const sv_solution *s, const double st[4], int with_rates, sv_after *A, sv_error *err)
+{
+    const sv_case *c = &s->c;
+    memset(A, 0, sizeof *A);
+    coefficients(c, &s->k, 1, &A->lin);
+    if (sv_linear_modes(&A->lin, err))
+        return -1;
+    const sv_linear *L = &A->lin;
+    const double e = c->eps, el = c->eps_l, e4 = s->k.eps4, b1 = s->k.beta1, af = sv_alpha_f(c);
+    /* (37) */
+    A->D23 = -1.5 * (b1 / (1 + e) * sin(2 * L->psi0 + af) + el * e4 * sin(2 * L->psi0 + 2 * af))
+             - 3 * b1 / (2 * (1 + e)) * sin(af);
+    /* (53) */
+    double det = L->C13 * L->C24 - L->C23 * L->C14;
+    if (!(fabs(det) > 1e-12 * (fabs(L->C13 * L->C24) + fabs(L->C23 * L->C14))))
+        return sv_fail(err, NULL, 0, "C13*C24-C23*C14", "determinant of (53) vanishes (%.6g)", det);
+    A->A13 = -A->D23 * L->C14 / det;
+    A->A23 = L->C13 * A->D23 / det;
+    memcpy(A->start, st, sizeof A->start);
+    double taup, tauv;
+    if (invert_modes(L, st[0] - L->psi0 - A->A13, st[2] - A->A23, st[1], st[3], &A->A_p, &taup, &A->A_v, &tauv, err))
+        return -1;
+    if (with_rates) {
+        if (phase_averages_FG(s, A, err))
+            return -1;
+        rates(L, A->F, A->G, A->A_p, A->A_v, &A->dA_p, &A->dgamma_p, &A->dA_v, &A->dgamma_v);
+    }
+    /* absolute theta: tau(Dtheta) = (omega + gamma') Dtheta + gamma */
+    A->gamma_p = remainder(taup - (L->omega_p + A->dgamma_p) * c->dtheta, 2 * M_PI);
+    A->gamma_v = remainder(tauv - (L->omega_v + A->dgamma_v) * c->dtheta, 2 * M_PI);
+    return 0;
+}
+
+/* ---------- the whole solution ---------- */
+
+int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err)
+{
+    memset(s, 0, sizeof *s);
+    s->c = *c;
+    if (o)
+        s->opts = *o;
+    sv_consts_init(c, &s->k);
+    sv_during *d = &s->d;
+    coefficients(c, &s->k, 0, &d->lin);                 /* (17)-(19), (22), (27) */
+    if (sv_linear_modes(&d->lin, err))                  /* (41)-(43) */
+        return -1;
+    forcing_table(c, &s->k, d->lin.psi0, d->f);         /* (30)-(31) */
+    for (int i = 0; i < SV_NFORCE; i++) {
+        sv_forced_amplitudes(&d->lin, &d->f[i]);        /* (44)-(45) */
+        const sv_forcing *f = &d->f[i];
+        double a = d->lin.C13 - f->omega * f->omega * d->lin.C11, dd = d->lin.C24 - f->omega * f->omega * d->lin.C22;
+        double b = d->lin.C14 - f->omega * f->omega * d->lin.C12, cc = d->lin.C23 - f->omega * f->omega * d->lin.C21;
+        double scale = fabs(a * dd) + fabs(b * cc);
+        if (!(fabs(f->Delta) > 1e-10 * scale) || !gsl_finite(f->A1) || !gsl_finite(f->A2))
+            return sv_fail(err, NULL, 0, "Delta_i", "resonance: Delta_%d = %.6g of (44)-(45) vanishes (omega_%d = %.6g, omega_p = %.6g, omega_v = %.6g)",
+                           f->i, f->Delta, f->i, f->omega, d->lin.omega_p, d->lin.omega_v);
+    }
+    /* initial amplitudes and phases: invert (40) at theta = 0 */
+    lin_state fz = {0, 0, 0, 0, 0, 0};
+    add_forced(d->f, 0.0, &fz);
+    if (invert_modes(&d->lin, c->psi_init - d->lin.psi0 - fz.p, c->u_init - fz.u, c->dpsi_init - fz.dp,
+                     c->du_init - fz.du, &d->A_p0, &d->gamma_p0, &d->A_v0, &d->gamma_v0, err))
+        return -1;
+    if (slew_averages_FG(s, err))                       /* (49) */
+        return -1;
+    rates(&d->lin, d->F, d->G, d->A_p0, d->A_v0, &d->dA_p, &d->dgamma_p, &d->dA_v, &d->dgamma_v); /* (50) */
+
+    /* the state of (51) at theta = Dtheta starts (52) */
+    double st[4], stl[4];
+    sv_closed_form(s, c->dtheta, st);
+    if (s->opts.state == SV_STATE_VELOCITY) {
+        const double th = c->dtheta;
+        lin_state x;
+        modal_sum(&d->lin, d->A_p0 + d->dA_p * th, (d->lin.omega_p + d->dgamma_p) * th + d->gamma_p0,
+                  d->A_v0 + d->dA_v * th, (d->lin.omega_v + d->dgamma_v) * th + d->gamma_v0, &x);
+        add_forced(d->f, th, &x);
+        st[1] = x.dp;
+        st[3] = x.du;
+    }
+    sv_linear_form(s, c->dtheta, stl);
+    if (solve_after(s, st, 1, &s->a, err))
+        return -1;
+    if (solve_after(s, stl, 0, &s->a_lin, err))
+        return -1;
+    return 0;
+}
+
+/* ---------- evaluation of the closed forms ---------- */
+
+static void eval_during(const sv_during *d, double th, int corrected, double y[4])
+{
+    const sv_linear *L = &d->lin;
+    double dAp = corrected ? d->dA_p : 0, dgp = corrected ? d->dgamma_p : 0;
+    double dAv = corrected ? d->dA_v : 0, dgv = corrected ? d->dgamma_v : 0;
+    double Ap = dAp * th + d->A_p0, Av = dAv * th + d->A_v0;
+    double wp = L->omega_p + dgp, wv = L->omega_v + dgv;
+    double tp = wp * th + d->gamma_p0, tv = wv * th + d->gamma_v0;
+    /* (51): full theta-derivative, including A' and gamma' */
+    double Pp = Ap * sin(tp), dPp = dAp * sin(tp) + Ap * wp * cos(tp);
+    double Pv = Av * sin(tv), dPv = dAv * sin(tv) + Av * wv * cos(tv);
+    y[0] = L->psi0 + Pp + L->alpha_p * Pv;
+    y[1] = dPp + L->alpha_p * dPv;
+    y[2] = L->alpha_v * Pp + Pv;
+    y[3] = L->alpha_v * dPp + dPv;
+    for (int i = 0; i < SV_NFORCE; i++) {
+        double ph = d->f[i].omega * th + d->f[i].gamma;
+        y[0] += d->f[i].A1 * sin(ph);
+        y[1] += d->f[i].A1 * d->f[i].omega * cos(ph);
+        y[2] += d->f[i].A2 * sin(ph);
+        y[3] += d->f[i].A2 * d->f[i].omega * cos(ph);
+    }
+}
+
+static void eval_after(const sv_after *A, double th, double y[4])
+{
+    const sv_linear *L = &A->lin;
+    double wp = L->omega_p + A->dgamma_p, wv = L->omega_v + A->dgamma_v;
+    double tp = wp * th + A->gamma_p, tv = wv * th + A->gamma_v;
+    double Pp = A->A_p * sin(tp), dPp = A->A_p * wp * cos(tp);
+    double Pv = A->A_v * sin(tv), dPv = A->A_v * wv * cos(tv);
+    y[0] = L->psi0 + A->A13 + Pp + L->alpha_p * Pv;     /* (52) */
+    y[1] = dPp + L->alpha_p * dPv;
+    y[2] = A->A23 + L->alpha_v * Pp + Pv;
+    y[3] = L->alpha_v * dPp + dPv;
+}
+
+void sv_closed_form(const sv_solution *s, double th, double y[4])
+{
+    if (th <= s->c.dtheta)
+        eval_during(&s->d, th, 1, y);
+    else
+        eval_after(&s->a, th, y);
+}
+
+void sv_linear_form(const sv_solution *s, double th, double y[4])
+{
+    if (th <= s->c.dtheta)
+        eval_during(&s->d, th, 0, y);
+    else
+        eval_after(&s->a_lin, th, y);
+}
+
+double sv_const_psi_during(const sv_solution *s)
+{
+    return s->d.lin.psi0 + s->d.f[0].A1 * sin(s->d.f[0].gamma);
+}
+
+double sv_const_u_during(const sv_solution *s)
+{
+    return s->d.f[0].A2 * sin(s->d.f[0].gamma);
+}

@@ -1,0 +1,103 @@
+/* butenin.h -- Butenin's variation-of-parameters solution, Sections 4-5.
+ *
+ * Data flow: sv_case -> sv_solution (every coefficient) -> closed forms.
+ *
+ * During the slew (0 <= theta <= Dtheta):
+ *   psi0 (17)-(19); C11..C24 (22), (27) with slew averages; the forcing table
+ *   (30)-(31), i = 3..9; omega_p, omega_v (41)-(42); alpha_p, alpha_v (43,
+ *   corrected); A1i, A2i (44)-(45); A_p(0), gamma_p(0), A_v(0), gamma_v(0) by
+ *   inverting (40) at theta = 0 in Butenin's velocity form; F1..F4, G1..G4
+ *   (49) by GSL quadrature of f, g (32)-(33) on the linear solution (40);
+ *   A'_p, gamma'_p, A'_v, gamma'_v (50).  The closed form is (51).
+ * After the slew (theta >= Dtheta, absolute theta):
+ *   psi0* (17), (20); C* (35)-(37); D23*; A13*, A23* (53); omega*, alpha*;
+ *   A*_p, gamma*_p, A*_v, gamma*_v from the state of (51) at theta = Dtheta;
+ *   gamma'*_p, gamma'*_v (and A'*, which the paper says vanish) from f*, g*
+ *   (38)-(39) averaged over both free phases.  The closed form is (52):
+ *   psi = psi0* + A13* + A_p sin((w_p+g'_p)th + g_p) + a_p A_v sin((w_v+g'_v)th + g_v)
+ *   u   = A23* + a_v A_p sin(...) + A_v sin(...).
+ * Amplitudes are >= 0; phases carry the sign.  psi is always the total pitch.
+ *
+ * sv_solve returns 0, or -1 with err naming the degenerate quantity (a
+ * vanishing determinant, a negative discriminant, a resonance, a
+ * non-oscillatory mode) and its value.  No field of a successful solution is
+ * NaN or infinite. */
+#ifndef SV_BUTENIN_H
+#define SV_BUTENIN_H
+
+#include "error.h"
+#include "params.h"
+
+#define SV_NFORCE 7 /* i = 3..9 */
+
+typedef struct {
+    double psi0;                              /* (17) */
+    double C11, C12, C13, C14, C21, C22, C23, C24; /* (22), (27) or (35)-(37) */
+    double detM;                              /* C11 C22 - C12 C21 */
+    double omega_p, omega_v;                  /* (41), (42) */
+    double alpha_p, alpha_v;                  /* (43) */
+    double Delta;                             /* (48) */
+} sv_linear;
+
+typedef struct {
+    int i;                 /* 3..9 */
+    double omega, gamma;   /* (30) */
+    double D1, D2;         /* (31) */
+    double Delta;          /* Delta_i of (44)-(45) */
+    double A1, A2;         /* (44), (45) */
+} sv_forcing;
+
+typedef struct {
+    sv_linear lin;
+    sv_forcing f[SV_NFORCE];
+    double A_p0, gamma_p0, A_v0, gamma_v0;    /* initial amplitudes, phases */
+    double F[4], G[4];                        /* (49) */
+    double dA_p, dgamma_p, dA_v, dgamma_v;    /* (50) */
+} sv_during;
+
+typedef struct {
+    sv_linear lin;
+    double D23, A13, A23;                     /* (37), (53) */
+    double start[4];                          /* psi, psi', u, u' at Dtheta */
+    double A_p, gamma_p, A_v, gamma_v;
+    double F[4], G[4];                        /* phase averages of f*, g* */
+    double dA_p, dA_v, dgamma_p, dgamma_v;
+} sv_after;
+
+typedef enum {
+    SV_STATE_VELOCITY = 0,  /* Butenin's velocity form (paper-notes rule 5) */
+    SV_STATE_DERIVATIVE = 1 /* the full theta-derivative of (51) */
+} sv_state_reading;
+
+typedef struct {
+    sv_state_reading state; /* how the after-slew start state is read off (51) */
+} sv_solve_opts;
+
+typedef struct {
+    sv_case c;
+    sv_consts k;
+    sv_solve_opts opts;
+    sv_during d;
+    sv_after a;       /* after the slew, started from (51) */
+    sv_after a_lin;   /* after the slew, started from the linear (40); rates zero */
+} sv_solution;
+
+int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err);
+
+/* Closed form (51) for theta <= Dtheta, (52) after: y = psi, psi', u, u'. */
+void sv_closed_form(const sv_solution *s, double theta, double y[4]);
+/* The linear solution (40) during the slew, and (52) with zero rates after. */
+void sv_linear_form(const sv_solution *s, double theta, double y[4]);
+
+/* Constants of the printed forms: psi0 + A13 sin(gamma3) and A23 sin(gamma3)
+   during; psi0* + A13* and A23* after. */
+double sv_const_psi_during(const sv_solution *s);
+double sv_const_u_during(const sv_solution *s);
+
+/* Building blocks, exposed for tests and the teaching trace. */
+int sv_linear_modes(sv_linear *L, sv_error *err);                 /* (41)-(43), (48) */
+void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);     /* (44)-(45) */
+/* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
+void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
+
+#endif

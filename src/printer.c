@@ -1,0 +1,331 @@
+/* printer.c -- paper format, JSON and LaTeX output of a solution. */
+#include "printer.h"
+#include "terms.h"
+#include <gsl/gsl_math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *theta, *psi, *eps, *eps_l, *Dtheta, *Dalpha, *alpha0, *deg, *r_v, *mul;
+} symbols;
+
+static const symbols SYM[3] = {
+    {"θ", "ψ", "ε", "ε_l", "Δθ", "Δα", "α0", "°", "r_v", ""},
+    {"theta", "psi", "eps", "eps_l", "Dtheta", "Dalpha", "alpha0", " deg", "r_v", "*"},
+    {"\\theta", "\\psi", "\\epsilon", "\\epsilon_l", "\\Delta\\theta", "\\Delta\\alpha", "\\alpha_0", "^\\circ", "r_v", ""},
+};
+
+/* "%.4f" without a negative zero */
+static void num(sv_buf *b, double x)
+{
+    if (fabs(x) < 0.00005)
+        x = 0.0;
+    sv_buf_printf(b, "%.4f", x);
+}
+
+static void signed_join(sv_buf *b, int first, double x)
+{
+    if (first)
+        sv_buf_puts(b, x < 0 ? "-" : "");
+    else
+        sv_buf_puts(b, x < 0 ? " - " : " + ");
+}
+
+static void sin_part(sv_buf *b, const sv_term *t, const symbols *y, sv_style st)
+{
+    sv_buf_puts(b, st == SV_STYLE_TEX ? " \\sin(" : " sin(");
+    num(b, t->freq);
+    sv_buf_puts(b, y->theta);
+    if (st == SV_STYLE_TEX)
+        sv_buf_puts(b, " ");
+    if (fabs(t->phase) >= 0.00005) {
+        sv_buf_puts(b, t->phase < 0 ? " - " : " + ");
+        num(b, fabs(t->phase));
+    }
+    sv_buf_puts(b, ")");
+}
+
+void sv_print_expression(sv_buf *b, const sv_solution *s, int after, int is_u, sv_style st)
+{
+    const symbols *y = &SYM[st];
+    sv_term t[SV_MAXTERMS];
+    int n = sv_terms(s, after, is_u, 4, t);
+    sv_buf_printf(b, "%s = ", is_u ? "u" : y->psi);
+    if (n == 0)
+        sv_buf_puts(b, "0");
+    for (int i = 0; i < n; i++) {
+        const sv_term *x = &t[i];
+        if (st == SV_STYLE_TEX && i > 0 && i % 3 == 0)
+            sv_buf_puts(b, "\\\\\n  &\\quad");
+        if (x->has_coef) {
+            signed_join(b, i == 0, x->coef);
+            num(b, fabs(x->coef));
+            if (x->has_group)
+                sv_buf_puts(b, y->mul);
+        } else {
+            signed_join(b, i == 0, 1.0);
+        }
+        if (x->has_group) {
+            sv_buf_puts(b, st == SV_STYLE_TEX ? "\\left(" : "(");
+            num(b, x->slope);
+            sv_buf_puts(b, y->theta);
+            sv_buf_puts(b, st == SV_STYLE_TEX ? " " : "");
+            sv_buf_puts(b, x->amp < 0 ? " - " : " + ");
+            num(b, fabs(x->amp));
+            sv_buf_puts(b, st == SV_STYLE_TEX ? "\\right)" : ")");
+        }
+        if (x->has_sin)
+            sin_part(b, x, y, st);
+    }
+}
+
+void sv_print_header(sv_buf *b, const sv_case *c, sv_radians_mode mode, sv_style st)
+{
+    const symbols *y = &SYM[st];
+    double psi_deg = c->psi_init * 180 / M_PI;
+    sv_buf_printf(b, "%s = %g  %s = %g%s  %s(0) = %.1f%s  u(0) = %.1f  %s = %g\n", y->eps, c->eps, y->Dtheta,
+                  c->dtheta_deg, y->deg, y->psi, psi_deg, y->deg, c->u_init, y->r_v, c->r_v);
+    sv_buf_printf(b, "%s = %.1f  %s = %g%s  %s'(0) = %.1f  u'(0) = %.1f  %s = %g%s\n", y->eps_l, c->eps_l, y->Dalpha,
+                  c->dalpha_deg, y->deg, y->psi, c->dpsi_init, c->du_init, y->alpha0, c->alpha0_deg, y->deg);
+    sv_buf_printf(b, "(radians: %s; %s = %.10g rad, %s = %.10g rad, %s(0) = %.10g rad)\n",
+                  mode == SV_RAD_PAPER ? "paper, 4 decimals" : "exact", y->Dtheta, c->dtheta, y->Dalpha, c->dalpha,
+                  y->psi, c->psi_init);
+}
+
+void sv_print_paper(sv_buf *b, const sv_solution *s, sv_radians_mode mode, int ascii)
+{
+    sv_style st = ascii ? SV_STYLE_ASCII : SV_STYLE_UNICODE;
+    if (s->c.title[0])
+        sv_buf_printf(b, "%s\n", s->c.title);
+    sv_print_header(b, &s->c, mode, st);
+    for (int after = 0; after < 2; after++) {
+        sv_buf_puts(b, after ? "After slewing:\n" : "During slewing:\n");
+        for (int u = 0; u < 2; u++) {
+            sv_print_expression(b, s, after, u, st);
+            sv_buf_puts(b, "\n");
+        }
+    }
+}
+
+/* ---------- JSON ---------- */
+
+static void jstr(sv_buf *b, const char *s)
+{
+    sv_buf_puts(b, "\"");
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\')
+            sv_buf_printf(b, "\\%c", ch);
+        else if (ch < 0x20)
+            sv_buf_printf(b, "\\u%04x", ch);
+        else
+            sv_buf_printf(b, "%c", ch);
+    }
+    sv_buf_puts(b, "\"");
+}
+
+static void jnum(sv_buf *b, const char *key, double v, int comma)
+{
+    sv_buf_printf(b, "\"%s\": %.17g%s", key, v == 0 ? 0.0 : v, comma ? ", " : "");
+}
+
+static void jlinear(sv_buf *b, const sv_linear *L)
+{
+    jnum(b, "psi0", L->psi0, 1);
+    jnum(b, "C11", L->C11, 1); jnum(b, "C12", L->C12, 1); jnum(b, "C13", L->C13, 1); jnum(b, "C14", L->C14, 1);
+    jnum(b, "C21", L->C21, 1); jnum(b, "C22", L->C22, 1); jnum(b, "C23", L->C23, 1); jnum(b, "C24", L->C24, 1);
+    jnum(b, "omega_p", L->omega_p, 1); jnum(b, "omega_v", L->omega_v, 1);
+    jnum(b, "alpha_p", L->alpha_p, 1); jnum(b, "alpha_v", L->alpha_v, 1);
+    jnum(b, "Delta", L->Delta, 1);
+}
+
+static void jarr(sv_buf *b, const char *key, const double *v, int n)
+{
+    sv_buf_printf(b, "\"%s\": [", key);
+    for (int i = 0; i < n; i++)
+        sv_buf_printf(b, "%.17g%s", v[i] == 0 ? 0.0 : v[i], i + 1 < n ? ", " : "");
+    sv_buf_puts(b, "], ");
+}
+
+void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
+{
+    const sv_case *c = &s->c;
+    const sv_during *d = &s->d;
+    const sv_after *a = &s->a;
+    sv_buf_puts(b, "{\n  \"title\": ");
+    jstr(b, c->title);
+    sv_buf_printf(b, ",\n  \"radians\": \"%s\",\n  \"inputs\": {", mode == SV_RAD_PAPER ? "paper" : "exact");
+    jnum(b, "epsilon", c->eps, 1); jnum(b, "length_ratio", c->eps_l, 1); jnum(b, "r_v", c->r_v, 1);
+    jnum(b, "J01", c->J01, 1); jnum(b, "J02", c->J02, 1); jnum(b, "J03", c->J03, 1);
+    jnum(b, "alpha0", c->alpha0, 1); jnum(b, "delta_alpha", c->dalpha, 1); jnum(b, "delta_theta", c->dtheta, 1);
+    jnum(b, "psi", c->psi_init, 1); jnum(b, "dpsi", c->dpsi_init, 1); jnum(b, "u", c->u_init, 1);
+    jnum(b, "du", c->du_init, 1);
+    jnum(b, "beta1", s->k.beta1, 1); jnum(b, "beta2", s->k.beta2, 1); jnum(b, "eps3", s->k.eps3, 1);
+    jnum(b, "eps4", s->k.eps4, 0);
+    sv_buf_puts(b, "},\n  \"during\": {");
+    jlinear(b, &d->lin);
+    sv_buf_puts(b, "\n    \"forcing\": [");
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &d->f[i];
+        sv_buf_printf(b, "%s{\"i\": %d, ", i ? ",\n      " : "\n      ", f->i);
+        jnum(b, "omega", f->omega, 1); jnum(b, "gamma", f->gamma, 1); jnum(b, "D1", f->D1, 1);
+        jnum(b, "D2", f->D2, 1); jnum(b, "Delta", f->Delta, 1); jnum(b, "A1", f->A1, 1); jnum(b, "A2", f->A2, 0);
+        sv_buf_puts(b, "}");
+    }
+    sv_buf_puts(b, "],\n    ");
+    jnum(b, "A_p0", d->A_p0, 1); jnum(b, "gamma_p0", d->gamma_p0, 1);
+    jnum(b, "A_v0", d->A_v0, 1); jnum(b, "gamma_v0", d->gamma_v0, 1);
+    sv_buf_puts(b, "\n    ");
+    jarr(b, "F", d->F, 4);
+    jarr(b, "G", d->G, 4);
+    sv_buf_puts(b, "\n    ");
+    jnum(b, "dA_p", d->dA_p, 1); jnum(b, "dgamma_p", d->dgamma_p, 1);
+    jnum(b, "dA_v", d->dA_v, 1); jnum(b, "dgamma_v", d->dgamma_v, 1);
+    jnum(b, "psi_const", sv_const_psi_during(s), 1); jnum(b, "u_const", sv_const_u_during(s), 0);
+    sv_buf_puts(b, "},\n  \"after\": {");
+    jlinear(b, &a->lin);
+    sv_buf_puts(b, "\n    ");
+    jnum(b, "D23", a->D23, 1); jnum(b, "A13", a->A13, 1); jnum(b, "A23", a->A23, 1);
+    jarr(b, "start", a->start, 4);
+    sv_buf_puts(b, "\n    ");
+    jnum(b, "A_p", a->A_p, 1); jnum(b, "gamma_p", a->gamma_p, 1);
+    jnum(b, "A_v", a->A_v, 1); jnum(b, "gamma_v", a->gamma_v, 1);
+    sv_buf_puts(b, "\n    ");
+    jarr(b, "F", a->F, 4);
+    jarr(b, "G", a->G, 4);
+    jnum(b, "dA_p", a->dA_p, 1); jnum(b, "dA_v", a->dA_v, 1);
+    jnum(b, "dgamma_p", a->dgamma_p, 1); jnum(b, "dgamma_v", a->dgamma_v, 0);
+    sv_buf_puts(b, "}\n}\n");
+}
+
+/* ---------- LaTeX ---------- */
+
+static void tnum(sv_buf *b, double v)
+{
+    /* 6 significant digits, LaTeX-safe exponent */
+    char t[64];
+    snprintf(t, sizeof t, "%.6g", v == 0 ? 0.0 : v);
+    char *e = strchr(t, 'e');
+    if (e) {
+        *e = '\0';
+        sv_buf_printf(b, "$%s\\times10^{%d}$", t, atoi(e + 1));
+    } else {
+        sv_buf_printf(b, "$%s$", t);
+    }
+}
+
+void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
+{
+    const sv_during *d = &s->d;
+    const sv_after *a = &s->a;
+    const sv_linear *L[2] = {&d->lin, &a->lin};
+    sv_buf_printf(b, "%% generated by slewvop solve --format tex (radians: %s)\n", mode == SV_RAD_PAPER ? "paper" : "exact");
+    sv_buf_puts(b, "\\begin{center}\\small\\begin{tabular}{lrr}\\toprule\n"
+                   "coefficient & during the slew & after the slew \\\\\\midrule\n");
+    const char *names[] = {"$\\psi_0$ (17)", "$C_{11}$", "$C_{12}$", "$C_{13}$", "$C_{14}$", "$C_{21}$", "$C_{22}$",
+                           "$C_{23}$", "$C_{24}$", "$\\omega_p$ (41)", "$\\omega_v$ (42)", "$\\alpha_p$ (43)",
+                           "$\\alpha_v$ (43)", "$\\Delta$ (48)"};
+    for (int r = 0; r < 14; r++) {
+        sv_buf_printf(b, "%s", names[r]);
+        for (int j = 0; j < 2; j++) {
+            const sv_linear *x = L[j];
+            double v[] = {x->psi0, x->C11, x->C12, x->C13, x->C14, x->C21, x->C22, x->C23, x->C24,
+                          x->omega_p, x->omega_v, x->alpha_p, x->alpha_v, x->Delta};
+            sv_buf_puts(b, " & ");
+            tnum(b, v[r]);
+        }
+        sv_buf_puts(b, " \\\\\n");
+    }
+    struct { const char *n; double dv, av; } rows[] = {
+        {"$A_p(0)$ / $A_p^*$", d->A_p0, a->A_p}, {"$\\gamma_p(0)$ / $\\gamma_p^*$", d->gamma_p0, a->gamma_p},
+        {"$A_v(0)$ / $A_v^*$", d->A_v0, a->A_v}, {"$\\gamma_v(0)$ / $\\gamma_v^*$", d->gamma_v0, a->gamma_v},
+        {"$A'_p$ (50)", d->dA_p, a->dA_p}, {"$\\gamma'_p$ (50)", d->dgamma_p, a->dgamma_p},
+        {"$A'_v$ (50)", d->dA_v, a->dA_v}, {"$\\gamma'_v$ (50)", d->dgamma_v, a->dgamma_v},
+    };
+    sv_buf_puts(b, "\\midrule\n");
+    for (size_t r = 0; r < sizeof rows / sizeof rows[0]; r++) {
+        sv_buf_printf(b, "%s & ", rows[r].n);
+        tnum(b, rows[r].dv);
+        sv_buf_puts(b, " & ");
+        tnum(b, rows[r].av);
+        sv_buf_puts(b, " \\\\\n");
+    }
+    sv_buf_puts(b, "$D^*_{23}$, $A^*_{13}$, $A^*_{23}$ (53) & & ");
+    tnum(b, a->D23); sv_buf_puts(b, ", "); tnum(b, a->A13); sv_buf_puts(b, ", "); tnum(b, a->A23);
+    sv_buf_puts(b, " \\\\\n\\bottomrule\\end{tabular}\\end{center}\n");
+    sv_buf_puts(b, "\\begin{center}\\small\\begin{tabular}{rrrrrrr}\\toprule\n"
+                   "$i$ & $\\omega_i$ (30) & $\\gamma_i$ & $D_{1i}$ (31) & $D_{2i}$ & $A_{1i}$ (44) & $A_{2i}$ (45) \\\\\\midrule\n");
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &d->f[i];
+        sv_buf_printf(b, "%d", f->i);
+        double v[] = {f->omega, f->gamma, f->D1, f->D2, f->A1, f->A2};
+        for (int j = 0; j < 6; j++) {
+            sv_buf_puts(b, " & ");
+            tnum(b, v[j]);
+        }
+        sv_buf_puts(b, " \\\\\n");
+    }
+    sv_buf_puts(b, "\\bottomrule\\end{tabular}\\end{center}\n");
+    sv_buf_puts(b, "\\begin{center}\\small\\begin{tabular}{lrrrr}\\toprule\n & $F_1,G_1$ & $F_2,G_2$ & $F_3,G_3$ & $F_4,G_4$ \\\\\\midrule\n");
+    for (int r = 0; r < 2; r++) {
+        sv_buf_puts(b, r ? "$G$ (49)" : "$F$ (49)");
+        for (int j = 0; j < 4; j++) {
+            sv_buf_puts(b, " & ");
+            tnum(b, r ? d->G[j] : d->F[j]);
+        }
+        sv_buf_puts(b, " \\\\\n");
+    }
+    sv_buf_puts(b, "\\bottomrule\\end{tabular}\\end{center}\n");
+    for (int after = 0; after < 2; after++) {
+        sv_buf_printf(b, "\\noindent %s slewing:\n\\begin{align*}\n", after ? "After" : "During");
+        for (int u = 0; u < 2; u++) {
+            sv_buf_puts(b, "  ");
+            sv_buf_puts(b, "&");
+            sv_print_expression(b, s, after, u, SV_STYLE_TEX);
+            sv_buf_puts(b, u ? "\n" : "\\\\\n");
+        }
+        sv_buf_puts(b, "\\end{align*}\n");
+    }
+}
+
+static int lin_finite(const sv_linear *L)
+{
+    double v[] = {L->psi0, L->C11, L->C12, L->C13, L->C14, L->C21, L->C22, L->C23, L->C24,
+                  L->detM, L->omega_p, L->omega_v, L->alpha_p, L->alpha_v, L->Delta};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!gsl_finite(v[i]))
+            return 0;
+    return 1;
+}
+
+static int after_finite(const sv_after *a)
+{
+    double v[] = {a->D23, a->A13, a->A23, a->start[0], a->start[1], a->start[2], a->start[3], a->A_p,
+                  a->gamma_p, a->A_v, a->gamma_v, a->F[0], a->F[1], a->F[2], a->F[3], a->G[0], a->G[1],
+                  a->G[2], a->G[3], a->dA_p, a->dA_v, a->dgamma_p, a->dgamma_v};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!gsl_finite(v[i]))
+            return 0;
+    return lin_finite(&a->lin);
+}
+
+int sv_solution_check_finite(const sv_solution *s, sv_error *err)
+{
+    const sv_during *d = &s->d;
+    double v[] = {d->A_p0, d->gamma_p0, d->A_v0, d->gamma_v0, d->F[0], d->F[1], d->F[2], d->F[3], d->G[0],
+                  d->G[1], d->G[2], d->G[3], d->dA_p, d->dgamma_p, d->dA_v, d->dgamma_v};
+    int ok = lin_finite(&d->lin);
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        ok = ok && gsl_finite(v[i]);
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &d->f[i];
+        ok = ok && gsl_finite(f->omega) && gsl_finite(f->gamma) && gsl_finite(f->D1) && gsl_finite(f->D2) &&
+             gsl_finite(f->Delta) && gsl_finite(f->A1) && gsl_finite(f->A2);
+    }
+    if (!ok)
+        return sv_fail(err, NULL, 0, "solution", "a during-slew coefficient is not finite");
+    if (!after_finite(&s->a) || !after_finite(&s->a_lin))
+        return sv_fail(err, NULL, 0, "solution", "an after-slew coefficient is not finite");
+    return 0;
+}

@@ -1,0 +1,26 @@
+/* printer.h -- the solution in the paper's format (Section 6), as JSON, and
+ * as LaTeX fragments for the report.
+ *
+ * Contract: printers only format; they never compute a coefficient (values
+ * come from sv_solution and terms.h).  Numbers are printed with 4 decimals
+ * in the paper format, 17 significant digits in JSON.  The caller has made
+ * sure every value is finite (sv_solution_check_finite). */
+#ifndef SV_PRINTER_H
+#define SV_PRINTER_H
+
+#include "butenin.h"
+#include "output.h"
+
+typedef enum { SV_STYLE_UNICODE, SV_STYLE_ASCII, SV_STYLE_TEX } sv_style;
+
+void sv_print_header(sv_buf *b, const sv_case *c, sv_radians_mode mode, sv_style st);
+/* One expression "psi = ..." (after: 0/1, is_u: 0/1) without newline. */
+void sv_print_expression(sv_buf *b, const sv_solution *s, int after, int is_u, sv_style st);
+void sv_print_paper(sv_buf *b, const sv_solution *s, sv_radians_mode mode, int ascii);
+void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
+void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
+
+/* Returns 0 if every printed coefficient is finite, else -1 with err. */
+int sv_solution_check_finite(const sv_solution *s, sv_error *err);
+
+#endif
