@@ -188,6 +188,15 @@ static int invert_modes(const sv_linear *L, double x, double y, double xd, doubl
     return 0;
 }
 
+int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,
+                          double *Ap, double *gp, double *Av, double *gv, sv_error *err)
+{
+    lin_state fz = {0, 0, 0, 0, 0, 0};
+    add_forced(f, 0.0, &fz);
+    return invert_modes(L, c->psi_init - L->psi0 - fz.p, c->u_init - fz.u, c->dpsi_init - fz.dp,
+                        c->du_init - fz.du, Ap, gp, Av, gv, err);
+}
+
 /* ---------- f, g (32)-(33) ---------- */
 
 static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, double a, double da, double dda,
@@ -409,10 +418,7 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
                            f->i, f->Delta, f->i, f->omega, d->lin.omega_p, d->lin.omega_v);
     }
     /* initial amplitudes and phases: invert (40) at theta = 0 */
-    lin_state fz = {0, 0, 0, 0, 0, 0};
-    add_forced(d->f, 0.0, &fz);
-    if (invert_modes(&d->lin, c->psi_init - d->lin.psi0 - fz.p, c->u_init - fz.u, c->dpsi_init - fz.dp,
-                     c->du_init - fz.du, &d->A_p0, &d->gamma_p0, &d->A_v0, &d->gamma_v0, err))
+    if (sv_initial_amplitudes(&d->lin, d->f, c, &d->A_p0, &d->gamma_p0, &d->A_v0, &d->gamma_v0, err))
         return -1;
     if (slew_averages_FG(s, err))                       /* (49) */
         return -1;

@@ -97,6 +97,10 @@ double sv_const_u_during(const sv_solution *s);
 /* Building blocks, exposed for tests and the teaching trace. */
 int sv_linear_modes(sv_linear *L, sv_error *err);                 /* (41)-(43), (48) */
 void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);     /* (44)-(45) */
+/* A_p(0), gamma_p(0), A_v(0), gamma_v(0): (40) inverted at theta = 0 in the
+   velocity form, after removing the forced part. */
+int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,
+                          double *Ap, double *gp, double *Av, double *gv, sv_error *err);
 /* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
 void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
 

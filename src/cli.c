@@ -2,6 +2,8 @@
 #include "cli.h"
 #include "butenin.h"
 #include "caseini.h"
+#include "check.h"
+#include "printed.h"
 #include "printer.h"
 #include "integrator.h"
 #include "output.h"
@@ -25,6 +27,7 @@ typedef struct {
     const char *format;
     int ascii;
     int linear;
+    const char *ledger;
 } opts;
 
 static int die(const char *fmt, const char *a, const char *b)
@@ -54,6 +57,7 @@ static const char *help_main =
     "  integrate CASE.ini   numerical solution of (12)-(15) as TSV\n"
     "  solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex\n"
     "  analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV\n"
+    "  check CASE.ini PRINTED  the paper's printed numbers against ours\n"
     "\n"
     "'slewvop COMMAND --help' describes each command.\n";
 
@@ -103,6 +107,18 @@ static const char *help_analytic =
     "theta-derivatives of the closed form).  --linear evaluates the linear\n"
     "solution (40) instead (no variation-of-parameters corrections).\n"
     "  --to, --points, --radians, -o  as for integrate\n";
+
+static const char *help_check =
+    "usage: slewvop check CASE.ini PRINTED [--radians paper|exact] [--ledger FILE]\n"
+    "         [-o FILE]\n"
+    "\n"
+    "Reads the paper's printed expressions for a case (e.g. paper/case1.printed),\n"
+    "matches each printed number to the coefficient it stands for and prints a\n"
+    "TSV table: name, printed, computed, difference in units of the last printed\n"
+    "digit, verdict: 'match' (within half a unit; phases modulo 2 pi), the id of\n"
+    "the errata-ledger row that explains it, or UNEXPLAINED.  The ledger is\n"
+    "errata.tsv beside PRINTED unless --ledger names another.  Exit status 1 if\n"
+    "any number is UNEXPLAINED.\n";
 
 /* ---- option parsing ---- */
 
@@ -201,6 +217,8 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 o->format = val;
             } else if (strcmp(name, "--ascii") == 0) {
                 o->ascii = 1;
+            } else if (strcmp(name, "--ledger") == 0) {
+                o->ledger = val;
             } else if (strcmp(name, "--linear") == 0) {
                 o->linear = 1;
             }
@@ -363,6 +381,68 @@ static int cmd_analytic(int argc, char **argv)
     return rc;
 }
 
+/* ---- check ---- */
+
+static int cmd_check(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--ledger", 1}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 2, help_check, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    sv_case c;
+    static sv_solution s;
+    if (load_and_solve(&o, &c, &s))
+        return 1;
+    static sv_printed p;
+    static sv_ledger L;
+    sv_error e;
+    if (sv_printed_read(o.pos[1], &p, &e))
+        return fail(&e);
+    char ledger[1024], tag[64];
+    const char *pr = o.pos[1], *slash = strrchr(pr, '/');
+    if (o.ledger)
+        snprintf(ledger, sizeof ledger, "%s", o.ledger);
+    else if (slash)
+        snprintf(ledger, sizeof ledger, "%.*s/errata.tsv", (int)(slash - pr), pr);
+    else
+        snprintf(ledger, sizeof ledger, "errata.tsv");
+    const char *base = slash ? slash + 1 : pr;
+    snprintf(tag, sizeof tag, "%.*s", (int)strcspn(base, "."), base);
+    if (sv_ledger_read(ledger, &L, &e))
+        return fail(&e);
+    static sv_check_result res;
+    if (sv_check(&s, &p, &L, tag, &res, &e)) {
+        fprintf(stderr, "slewvop: %s:%s\n", o.pos[1], e.msg);
+        return 1;
+    }
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_buf_printf(&b, "# slewvop check %s %s (radians: %s; ledger %s)\n", o.pos[0], o.pos[1],
+                  o.rad == SV_RAD_PAPER ? "paper" : "exact", ledger);
+    sv_buf_puts(&b, "# name\tprinted\tcomputed\tdiff_units\tverdict\n");
+    for (int i = 0; i < res.n; i++) {
+        const sv_check_row *w = &res.row[i];
+        if (gsl_finite(w->printed))
+            sv_buf_printf(&b, "%s\t%.*f\t", w->name, w->decimals, w->printed);
+        else
+            sv_buf_printf(&b, "%s\t-\t", w->name);
+        if (!gsl_finite(w->printed) && gsl_finite(w->computed))
+            sv_buf_printf(&b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
+        else if (gsl_finite(w->computed))
+            sv_buf_printf(&b, "%.*f\t%.1f\t%s\n", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
+        else
+            sv_buf_printf(&b, "-\t-\t%s\n", w->verdict);
+    }
+    sv_buf_printf(&b, "# summary %s: %d numbers: %d match, %d explained by the ledger, %d UNEXPLAINED\n", tag,
+                  res.n, res.nmatch, res.nexplained, res.nunexplained);
+    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
+    sv_buf_free(&b);
+    if (rc == 0 && res.nunexplained)
+        rc = 1;
+    return rc;
+}
+
 /* ---- dispatch ---- */
 
 typedef struct {
@@ -374,6 +454,7 @@ static const command commands[] = {
     {"integrate", cmd_integrate},
     {"solve", cmd_solve},
     {"analytic", cmd_analytic},
+    {"check", cmd_check},
     {NULL, NULL},
 };
 

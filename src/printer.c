@@ -12,7 +12,7 @@ typedef struct {
 
 static const symbols SYM[3] = {
     {"θ", "ψ", "ε", "ε_l", "Δθ", "Δα", "α0", "°", "r_v", ""},
-    {"theta", "psi", "eps", "eps_l", "Dtheta", "Dalpha", "alpha0", " deg", "r_v", "*"},
+    {"*theta", "psi", "eps", "eps_l", "Dtheta", "Dalpha", "alpha0", " deg", "r_v", "*"},
     {"\\theta", "\\psi", "\\epsilon", "\\epsilon_l", "\\Delta\\theta", "\\Delta\\alpha", "\\alpha_0", "^\\circ", "r_v", ""},
 };
 

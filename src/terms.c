@@ -132,7 +132,9 @@ int sv_terms(const sv_solution *s, int after, int is_u, int dec, sv_term out[SV_
     if (!after) {
         for (int i = 4; i <= 9; i++) {
             memset(&t, 0, sizeof t);
-            snprintf(t.mode, sizeof t.mode, "f%d", i);
+            t.mode[0] = 'f';
+            t.mode[1] = (char)('0' + i);
+            t.mode[2] = '\0';
             char base[24];
             snprintf(base, sizeof base, "%s.%s.f%d", ph, ex, i);
             snprintf(t.ncoef, sizeof t.ncoef, "%s.amp", base);

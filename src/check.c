@@ -1,0 +1,234 @@
+#define _POSIX_C_SOURCE 200809L
+/* check.c -- printed versus computed (see check.h). */
+#include "check.h"
+#include "terms.h"
+#include <errno.h>
+#include <fnmatch.h>
+#include <gsl/gsl_math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err)
+{
+    memset(L, 0, sizeof *L);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return sv_fail(err, path, 0, NULL, "cannot open the errata ledger: %s", strerror(errno));
+    char line[4096];
+    int ln = 0, rc = 0;
+    while (fgets(line, sizeof line, f)) {
+        ln++;
+        if (line[0] == '#' || line[0] == '\n' || strncmp(line, "id\t", 3) == 0)
+            continue;
+        char *fields[8] = {0};
+        int nf = 0;
+        char *p = line;
+        line[strcspn(line, "\n")] = '\0';
+        while (nf < 8) {
+            fields[nf++] = p;
+            char *t = strchr(p, '\t');
+            if (!t)
+                break;
+            *t = '\0';
+            p = t + 1;
+        }
+        if (nf < 8) {
+            rc = sv_fail(err, path, ln, NULL, "expected 8 tab-separated columns, found %d", nf);
+            break;
+        }
+        if (L->n >= SV_LEDGER_MAX) {
+            rc = sv_fail(err, path, ln, NULL, "more than %d rows", SV_LEDGER_MAX);
+            break;
+        }
+        sv_ledger_row *r = &L->r[L->n++];
+        snprintf(r->id, sizeof r->id, "%s", fields[0]);
+        snprintf(r->kind, sizeof r->kind, "%s", fields[1]);
+        snprintf(r->covers, sizeof r->covers, "%s", fields[3]);
+        r->line = ln;
+    }
+    fclose(f);
+    return rc;
+}
+
+static const char *ledger_lookup(const sv_ledger *L, const char *tag, const char *name)
+{
+    char full[96];
+    snprintf(full, sizeof full, "%s.%s", tag, name);
+    for (int i = 0; L && i < L->n; i++) {
+        char pats[512];
+        snprintf(pats, sizeof pats, "%s", L->r[i].covers);
+        char *save = NULL;
+        for (char *t = strtok_r(pats, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+            while (*t == ' ')
+                t++;
+            if (*t && fnmatch(t, full, 0) == 0)
+                return L->r[i].id;
+        }
+    }
+    return NULL;
+}
+
+static void add_row(sv_check_result *o, const sv_ledger *L, const char *tag, const char *name,
+                    const sv_pnum *pn, double computed, int line)
+{
+    if (o->n >= SV_CHECK_MAXROWS)
+        return;
+    sv_check_row *r = &o->row[o->n++];
+    snprintf(r->name, sizeof r->name, "%s", name);
+    r->printed = pn->v;
+    r->decimals = pn->decimals;
+    r->line = line;
+    if (sv_name_is_phase(name) && pn->present)
+        computed = pn->v + remainder(computed - pn->v, 2 * M_PI);
+    r->computed = computed;
+    double unit = pow(10.0, -pn->decimals);
+    r->units = (computed - pn->v) / unit;
+    if (pn->present && fabs(r->units) <= 0.5 + 1e-9) {
+        strcpy(r->verdict, "match");
+        o->nmatch++;
+        return;
+    }
+    const char *id = ledger_lookup(L, tag, name);
+    if (id) {
+        snprintf(r->verdict, sizeof r->verdict, "%s", id);
+        o->nexplained++;
+    } else {
+        strcpy(r->verdict, "UNEXPLAINED");
+        o->nunexplained++;
+    }
+}
+
+/* Which computed term does a printed term stand for?  The nearest
+ * frequency; between components of the same frequency (i = 4 and 6 share
+ * Dalpha/Dtheta) the one nearest in amplitude plus phase, so that one
+ * misprinted number does not change the identification. */
+static void identify(const sv_solution *s, int after, int is_u, const sv_pterm *t, char *mode)
+{
+    const char *ph = after ? "after" : "during", *ex = is_u ? "u" : "psi";
+    if (!t->has_sin) {
+        strcpy(mode, "const");
+        return;
+    }
+    const char *cands[] = {"p", "v", "f4", "f5", "f6", "f7", "f8", "f9"};
+    int nc = after ? 2 : 8;
+    double best = HUGE_VAL, bestd = HUGE_VAL;
+    strcpy(mode, "?");
+    for (int i = 0; i < nc; i++) {
+        char nm[48];
+        double f, g, a = 0;
+        snprintf(nm, sizeof nm, "%s.%s.%s.freq", ph, ex, cands[i]);
+        sv_quantity(s, nm, &f);
+        snprintf(nm, sizeof nm, "%s.%s.%s.phase", ph, ex, cands[i]);
+        sv_quantity(s, nm, &g);
+        if (cands[i][0] == 'f') {
+            snprintf(nm, sizeof nm, "%s.%s.%s.amp", ph, ex, cands[i]);
+            sv_quantity(s, nm, &a);
+        }
+        double d = fabs(t->freq.v - f) / GSL_MAX_DBL(fabs(f), 1.0);
+        double pv = t->phase.present ? t->phase.v : 0.0;
+        double dist = fabs(remainder(pv - g, 2 * M_PI)) + (t->coef.present && cands[i][0] == 'f' ? fabs(t->coef.v - a) : 0);
+        if (d < best - 1e-9 || (fabs(d - best) <= 1e-9 && dist < bestd)) {
+            best = d;
+            bestd = dist;
+            strcpy(mode, cands[i]);
+        }
+    }
+    if (best > 0.05)
+        strcpy(mode, "?");
+}
+
+int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, const char *tag,
+             sv_check_result *o, sv_error *err)
+{
+    memset(o, 0, sizeof *o);
+    const sv_case *c = &s->c;
+    /* the printed case header against the case file */
+    for (int i = 0; i < p->nhdr; i++) {
+        const sv_phdr *h = &p->hdr[i];
+        double v;
+        const char *k = h->key;
+        if (strcmp(k, "epsilon") == 0) v = c->eps;
+        else if (strcmp(k, "length_ratio") == 0) v = c->eps_l;
+        else if (strcmp(k, "r_v") == 0) v = c->r_v;
+        else if (strcmp(k, "delta_theta") == 0) v = h->is_deg ? c->dtheta_deg : c->dtheta;
+        else if (strcmp(k, "delta_alpha") == 0) v = h->is_deg ? c->dalpha_deg : c->dalpha;
+        else if (strcmp(k, "alpha0") == 0) v = h->is_deg ? c->alpha0_deg : c->alpha0;
+        else if (strcmp(k, "psi") == 0) v = h->is_deg ? c->psi_init * 180 / M_PI : c->psi_init;
+        else if (strcmp(k, "dpsi") == 0) v = c->dpsi_init;
+        else if (strcmp(k, "u") == 0) v = c->u_init;
+        else if (strcmp(k, "du") == 0) v = c->du_init;
+        else return sv_fail(err, NULL, h->line, k, "unknown header key");
+        char nm[48];
+        snprintf(nm, sizeof nm, "header.%s", k);
+        add_row(o, L, tag, nm, &h->val, v, h->line);
+    }
+    /* the expressions */
+    for (int after = 0; after < 2; after++)
+        for (int is_u = 0; is_u < 2; is_u++) {
+            const sv_pexpr *e = &p->e[after][is_u];
+            if (!e->present)
+                continue;
+            const char *ph = after ? "after" : "during", *ex = is_u ? "u" : "psi";
+            char seen[SV_PR_MAXTERMS][8];
+            for (int j = 0; j < e->n; j++) {
+                const sv_pterm *t = &e->t[j];
+                char mode[8], base[40], nm[56];
+                identify(s, after, is_u, t, mode);
+                strcpy(seen[j], mode);
+                snprintf(base, sizeof base, "%s.%s.%s", ph, ex, mode);
+                double v = NAN;
+                if (strcmp(mode, "?") == 0) {
+                    /* not identified: each number is unexplained unless a ledger row names it */
+                    snprintf(nm, sizeof nm, "%s.unidentified", base);
+                    add_row(o, L, tag, nm, t->has_sin ? &t->freq : &t->coef, HUGE_VAL, t->line);
+                    continue;
+                }
+                if (strcmp(mode, "const") == 0) {
+                    snprintf(nm, sizeof nm, "%s.%s.const", ph, ex);
+                    sv_quantity(s, nm, &v);
+                    add_row(o, L, tag, nm, &t->coef, v, t->line);
+                    continue;
+                }
+                int forced = mode[0] == 'f';
+                int own = !forced && ((mode[0] == 'p') == (is_u == 0));
+                if (t->coef.present) {
+                    const char *slot = forced ? "amp" : t->has_group ? "coef" : own ? "amp" : "product";
+                    snprintf(nm, sizeof nm, "%s.%s", base, slot);
+                    sv_quantity(s, nm, &v);
+                    add_row(o, L, tag, nm, &t->coef, v, t->line);
+                }
+                if (t->has_group) {
+                    snprintf(nm, sizeof nm, "%s.slope", base);
+                    sv_quantity(s, nm, &v);
+                    add_row(o, L, tag, nm, &t->slope, v, t->line);
+                    snprintf(nm, sizeof nm, "%s.amp", base);
+                    sv_quantity(s, nm, &v);
+                    add_row(o, L, tag, nm, &t->amp, v, t->line);
+                }
+                snprintf(nm, sizeof nm, "%s.freq", base);
+                sv_quantity(s, nm, &v);
+                add_row(o, L, tag, nm, &t->freq, v, t->line);
+                if (t->phase.present) {
+                    snprintf(nm, sizeof nm, "%s.phase", base);
+                    sv_quantity(s, nm, &v);
+                    add_row(o, L, tag, nm, &t->phase, v, t->line);
+                }
+            }
+            /* computed terms that the paper does not print (at 4 decimals) */
+            sv_term ct[SV_MAXTERMS];
+            int nct = sv_terms(s, after, is_u, 4, ct);
+            for (int k = 0; k < nct; k++) {
+                int found = 0;
+                for (int j = 0; j < e->n; j++)
+                    found = found || strcmp(seen[j], ct[k].mode) == 0;
+                if (found)
+                    continue;
+                char nm[56];
+                snprintf(nm, sizeof nm, "%.6s.%.3s.%.5s.omitted", ph, ex, ct[k].mode);
+                sv_pnum none = {NAN, 4, 0};
+                add_row(o, L, tag, nm, &none, ct[k].coef, e->line);
+            }
+        }
+    return 0;
+}

@@ -1,0 +1,57 @@
+/* check.h -- the paper's printed numbers against ours, with the errata ledger.
+ *
+ * Every number of paper/caseN.printed is matched to the computed number it
+ * stands for (terms.h names), and gets a verdict:
+ *   match       |computed - printed| <= half a unit of the last printed digit
+ *               (phases compared modulo 2 pi)
+ *   ID          a row of paper/errata.tsv whose `covers` pattern names it
+ *   UNEXPLAINED neither.
+ * The ledger (tab-separated; '#' comments; a header line starting "id")
+ * has columns: id, kind, where, covers, printed, used, evidence, test.
+ * `covers` is a comma-separated list of fnmatch(3) patterns over
+ * "caseN.NAME", e.g. "case1.during.psi.v.product" or "case*.during.*.p.slope". */
+#ifndef SV_CHECK_H
+#define SV_CHECK_H
+
+#include "butenin.h"
+#include "printed.h"
+
+#define SV_LEDGER_MAX 64
+
+typedef struct {
+    char id[16];
+    char kind[16];
+    char covers[512];
+    int line;
+} sv_ledger_row;
+
+typedef struct {
+    int n;
+    sv_ledger_row r[SV_LEDGER_MAX];
+} sv_ledger;
+
+typedef struct {
+    char name[56];
+    double printed;
+    int decimals;
+    double computed;   /* phases: shifted by a multiple of 2 pi toward printed */
+    double units;      /* (computed - printed) / 10^-decimals */
+    char verdict[16];
+    int line;
+} sv_check_row;
+
+#define SV_CHECK_MAXROWS 128
+
+typedef struct {
+    int n;
+    sv_check_row row[SV_CHECK_MAXROWS];
+    int nmatch, nexplained, nunexplained;
+} sv_check_result;
+
+int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err);
+
+/* tag: "caseN", the prefix for ledger patterns. */
+int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, const char *tag,
+             sv_check_result *out, sv_error *err);
+
+#endif
