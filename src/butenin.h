@@ -104,4 +104,19 @@ int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], con
 /* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
 void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
 
+
+
+/* Independent check of the forcing table (30)-(31): the exact equations
+ * (12) (eq = 0) or (13) (eq = 1) at rest at psi0 (psi~ = u = 0), with alpha
+ * linearised (29) and alpha', alpha'' of (28), minus sum D sin(omega theta +
+ * gamma), maximised over the slew.  For (12) the term (1/4) k eps_l w^2
+ * sin(alpha) cos(4 pi theta/Dtheta) that the paper drops (the cos^2 part of
+ * alpha'^2) is added back, so both residuals are round-off. */
+double sv_forcing_residual(const sv_solution *s, int eq);
+
+/* Independent check of (27): the Jacobian of the exact (12)-(13) with
+ * respect to (psi, u) at rest at (psi0, 0), by central differences, averaged
+ * over alpha uniform on the slew (midpoint rule, 2000 points); returns the
+ * largest relative difference from C13, C14, C23, C24. */
+double sv_stiffness_check(const sv_solution *s);
 #endif

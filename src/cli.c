@@ -3,6 +3,9 @@
 #include "butenin.h"
 #include "caseini.h"
 #include "check.h"
+#include "compare.h"
+#include "trace.h"
+#include "validity.h"
 #include "printed.h"
 #include "printer.h"
 #include "integrator.h"
@@ -58,6 +61,8 @@ static const char *help_main =
     "  solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex\n"
     "  analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV\n"
     "  check CASE.ini PRINTED  the paper's printed numbers against ours\n"
+    "  compare CASE.ini     accuracy of the closed form against the numerics\n"
+    "  trace CASE.ini       the method step by step, for teaching\n"
     "\n"
     "'slewvop COMMAND --help' describes each command.\n";
 
@@ -120,6 +125,23 @@ static const char *help_check =
     "errata.tsv beside PRINTED unless --ledger names another.  Exit status 1 if\n"
     "any number is UNEXPLAINED.\n";
 
+static const char *help_compare =
+    "usage: slewvop compare CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
+    "         [--tol T] [--stepper S] [--format text|json|tsv] [-o FILE]\n"
+    "\n"
+    "The closed form (51)/(52) and the linear solution (40) against the numerical\n"
+    "solution of (12)-(15) on N evenly spaced points (default 2001) to END\n"
+    "(default twelfth): for psi and u the max and RMS error, the max during and\n"
+    "after the slew, the response amplitude (half the peak-to-peak of the\n"
+    "numerical response) and max/amplitude.  --format tsv writes the series\n"
+    "'# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for plotting.\n";
+
+static const char *help_trace =
+    "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex] [-o FILE]\n"
+    "\n"
+    "Walks through Butenin's method for one case, step by step: each step headed\n"
+    "by its equation numbers, with its intermediate values and a one-line check.\n";
+
 /* ---- option parsing ---- */
 
 typedef struct {
@@ -159,7 +181,7 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
     o->tol = SV_DEFAULT_TOL;
     o->stepper = SV_DEFAULT_STEPPER;
     o->to = "twelfth";
-    o->format = "paper";
+    o->format = NULL;
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -306,6 +328,14 @@ static int cmd_integrate(int argc, char **argv)
 /* ---- solve, analytic ---- */
 
 /* Read the case and solve; on failure prints the message and returns 1. */
+static void print_warnings(const char *file, const sv_solution *s)
+{
+    char w[8][256];
+    int n = sv_validity_warnings(s, w, 8);
+    for (int i = 0; i < n; i++)
+        fprintf(stderr, "slewvop: warning: %s: %s\n", file, w[i]);
+}
+
 static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
 {
     sv_error e;
@@ -326,12 +356,15 @@ static int cmd_solve(int argc, char **argv)
     int r = parse_opts(argc, argv, spec, 1, help_solve, &o);
     if (r)
         return r == 2 ? 0 : 1;
+    if (!o.format)
+        o.format = "paper";
     if (strcmp(o.format, "paper") && strcmp(o.format, "json") && strcmp(o.format, "tex"))
         return die("%s: --format: '%s' is not paper, json or tex", o.cmd, o.format);
     sv_case c;
     static sv_solution s;
     if (load_and_solve(&o, &c, &s))
         return 1;
+    print_warnings(o.pos[0], &s);
     sv_buf b;
     sv_buf_init(&b);
     if (strcmp(o.format, "json") == 0)
@@ -443,6 +476,116 @@ static int cmd_check(int argc, char **argv)
     return rc;
 }
 
+/* ---- compare, trace ---- */
+
+static void jstats(sv_buf *b, const char *key, const sv_err_stats *s, int comma)
+{
+    sv_buf_printf(b, "\"%s\": {\"max\": %.6e, \"rms\": %.6e, \"max_during\": %.6e, \"max_after\": %.6e, "
+                     "\"amplitude\": %.6e, \"relative\": %.6e}%s",
+                  key, s->max, s->rms, s->max_during, s->max_after, s->amplitude, s->relative, comma ? ", " : "");
+}
+
+static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
+{
+    sv_buf_printf(b, "%-12s %11.3e %11.3e %11.3e %11.3e %11.3e %9.3f\n", label, s->max, s->rms, s->max_during,
+                  s->max_after, s->amplitude, s->relative);
+}
+
+static int cmd_compare(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
+                                   {"--stepper", 1}, {"--format", 1}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_compare, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    if (!o.format)
+        o.format = "text";
+    if (strcmp(o.format, "text") && strcmp(o.format, "json") && strcmp(o.format, "tsv"))
+        return die("%s: --format: '%s' is not text, json or tsv", o.cmd, o.format);
+    int explicit_points = 0;
+    for (int i = 2; i < argc; i++)
+        explicit_points |= strncmp(argv[i], "--points", 8) == 0;
+    if (!explicit_points)
+        o.points = 2001;
+    sv_case c;
+    static sv_solution s;
+    if (load_and_solve(&o, &c, &s))
+        return 1;
+    print_warnings(o.pos[0], &s);
+    double end;
+    if (resolve_end(&o, &c, &end))
+        return 1;
+    sv_integ_opts io = {o.stepper, o.tol};
+    sv_comparison cmp;
+    sv_error e;
+    int keep = strcmp(o.format, "tsv") == 0;
+    if (sv_compare(&s, &io, end, (size_t)o.points, keep, &cmp, &e)) {
+        fprintf(stderr, "slewvop: %s: %s\n", o.pos[0], e.msg);
+        return 1;
+    }
+    sv_buf b;
+    sv_buf_init(&b);
+    if (strcmp(o.format, "json") == 0) {
+        sv_buf_printf(&b, "{\"case\": ");
+        sv_buf_printf(&b, "\"%s\", \"end\": %.17g, \"points\": %ld, ", o.pos[0], end, o.points);
+        jstats(&b, "psi", &cmp.psi, 1);
+        jstats(&b, "u", &cmp.u, 1);
+        sv_buf_puts(&b, "\"linear\": {");
+        jstats(&b, "psi", &cmp.lin_psi, 1);
+        jstats(&b, "u", &cmp.lin_u, 0);
+        sv_buf_puts(&b, "}}\n");
+    } else if (keep) {
+        sv_buf_puts(&b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin\n");
+        for (size_t j = 0; j < cmp.n; j++)
+            sv_buf_printf(&b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", cmp.theta[j], cmp.num[j][0],
+                          cmp.ana[j][0], cmp.lin[j][0], cmp.num[j][2], cmp.ana[j][2], cmp.lin[j][2]);
+        sv_comparison_free(&cmp);
+    } else {
+        sv_buf_printf(&b, "%s: closed form against the numerical solution, %ld points to theta = %.6g\n",
+                      c.title[0] ? c.title : o.pos[0], o.points, end);
+        sv_buf_printf(&b, "%-12s %11s %11s %11s %11s %11s %9s\n", "", "max", "rms", "max_during", "max_after",
+                      "amplitude", "relative");
+        tstats(&b, "psi (51-52)", &cmp.psi);
+        tstats(&b, "u (51-52)", &cmp.u);
+        tstats(&b, "psi (40)", &cmp.lin_psi);
+        tstats(&b, "u (40)", &cmp.lin_u);
+    }
+    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
+    sv_buf_free(&b);
+    return rc;
+}
+
+static int cmd_trace(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_trace, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    if (!o.format)
+        o.format = "text";
+    if (strcmp(o.format, "text") && strcmp(o.format, "tex"))
+        return die("%s: --format: '%s' is not text or tex", o.cmd, o.format);
+    sv_case c;
+    static sv_solution s;
+    if (load_and_solve(&o, &c, &s))
+        return 1;
+    print_warnings(o.pos[0], &s);
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_error e;
+    int rc = 0;
+    if (sv_trace(&b, &s, strcmp(o.format, "tex") == 0, &e)) {
+        fprintf(stderr, "slewvop: %s: %s\n", o.pos[0], e.msg);
+        rc = 1;
+    } else if (sv_buf_commit(&b, o.out, &e)) {
+        rc = fail(&e);
+    }
+    sv_buf_free(&b);
+    return rc;
+}
+
 /* ---- dispatch ---- */
 
 typedef struct {
@@ -455,6 +598,8 @@ static const command commands[] = {
     {"solve", cmd_solve},
     {"analytic", cmd_analytic},
     {"check", cmd_check},
+    {"compare", cmd_compare},
+    {"trace", cmd_trace},
     {NULL, NULL},
 };
 

@@ -79,6 +79,13 @@ int main(void)
         }
         snprintf(name, sizeof name, "case%d: (A1i, A2i) solve (K - w_i^2 M) A = D_i, i = 3..9", k);
         check_below(name, worst, 1e-12, "(44)-(45)");
+        /* the forcing table (30)-(31) and the stiffness (27) against the exact equations */
+        snprintf(name, sizeof name, "case%d: forcing (31) = exact (13) at rest at psi0", k);
+        check_below(name, sv_forcing_residual(&S, 1), 1e-11, "(13), (28)-(31)");
+        snprintf(name, sizeof name, "case%d: forcing (31) = exact (12) at rest at psi0 (+ the dropped cos 2 Om term)", k);
+        check_below(name, sv_forcing_residual(&S, 0), 1e-12, "(12), (28)-(31)");
+        snprintf(name, sizeof name, "case%d: C13, C14, C23, C24 = slew-averaged Jacobian of (12)-(13)", k);
+        check_below(name, sv_stiffness_check(&S), 1e-6, "(25)-(27)");
         /* the inversion reproduces the initial state */
         double y0[4];
         sv_linear_form(&S, 0, y0);

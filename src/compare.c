@@ -1,0 +1,68 @@
+/* compare.c -- accuracy of the closed forms (see compare.h). */
+#include "compare.h"
+#include <gsl/gsl_math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void stats(const sv_solution *s, const double *t, double (*num)[4], double (*ana)[4], size_t n, int c,
+                  sv_err_stats *st)
+{
+    double mx = 0, ss = 0, md = 0, ma = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (size_t j = 0; j < n; j++) {
+        double d = fabs(ana[j][c] - num[j][c]);
+        mx = fmax(mx, d);
+        ss += d * d;
+        if (t[j] <= s->c.dtheta)
+            md = fmax(md, d);
+        else
+            ma = fmax(ma, d);
+        lo = fmin(lo, num[j][c]);
+        hi = fmax(hi, num[j][c]);
+    }
+    st->max = mx;
+    st->rms = sqrt(ss / (double)n);
+    st->max_during = md;
+    st->max_after = ma;
+    st->amplitude = 0.5 * (hi - lo);
+    st->relative = st->amplitude > 0 ? mx / st->amplitude : 0.0;
+}
+
+int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t n, int keep,
+               sv_comparison *out, sv_error *err)
+{
+    memset(out, 0, sizeof *out);
+    double *t = malloc(n * sizeof *t);
+    double (*num)[4] = malloc(n * sizeof *num), (*ana)[4] = malloc(n * sizeof *ana), (*lin)[4] = malloc(n * sizeof *lin);
+    if (!t || !num || !ana || !lin) {
+        free(t); free(num); free(ana); free(lin);
+        return sv_fail(err, NULL, 0, NULL, "out of memory for %zu points", n);
+    }
+    for (size_t j = 0; j < n; j++)
+        t[j] = end * (double)j / (double)(n - 1);
+    t[n - 1] = end;
+    if (sv_integrate(&s->c, o, t, n, num, NULL, err)) {
+        free(t); free(num); free(ana); free(lin);
+        return -1;
+    }
+    for (size_t j = 0; j < n; j++) {
+        sv_closed_form(s, t[j], ana[j]);
+        sv_linear_form(s, t[j], lin[j]);
+    }
+    stats(s, t, num, ana, n, 0, &out->psi);
+    stats(s, t, num, ana, n, 2, &out->u);
+    stats(s, t, num, lin, n, 0, &out->lin_psi);
+    stats(s, t, num, lin, n, 2, &out->lin_u);
+    out->n = n;
+    if (keep) {
+        out->theta = t; out->num = num; out->ana = ana; out->lin = lin;
+    } else {
+        free(t); free(num); free(ana); free(lin);
+    }
+    return 0;
+}
+
+void sv_comparison_free(sv_comparison *c)
+{
+    free(c->theta); free(c->num); free(c->ana); free(c->lin);
+    c->theta = NULL; c->num = c->ana = c->lin = NULL;
+}
