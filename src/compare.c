@@ -31,6 +31,8 @@ int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t 
                sv_comparison *out, sv_error *err)
 {
     memset(out, 0, sizeof *out);
+    if (n < 2)
+        return sv_fail(err, NULL, 0, "--points", "need at least 2 points");
     double *t = malloc(n * sizeof *t);
     double (*num)[4] = malloc(n * sizeof *num), (*ana)[4] = malloc(n * sizeof *ana), (*lin)[4] = malloc(n * sizeof *lin);
     if (!t || !num || !ana || !lin) {
@@ -38,8 +40,7 @@ int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t 
         return sv_fail(err, NULL, 0, NULL, "out of memory for %zu points", n);
     }
     for (size_t j = 0; j < n; j++)
-        t[j] = end * (double)j / (double)(n - 1);
-    t[n - 1] = end;
+        t[j] = j + 1 < n ? end * (double)j / (double)(n - 1) : end;
     if (sv_integrate(&s->c, o, t, n, num, NULL, err)) {
         free(t); free(num); free(ana); free(lin);
         return -1;
