@@ -16,8 +16,9 @@ LIBOBJ_SAN  := $(LIBSRC:src/%.c=$(BUILD)/asan/obj/%.o)
 TESTS       := $(TESTSRC:tests/%.c=$(BUILD)/tests/%)
 TESTS_SAN   := $(TESTSRC:tests/%.c=$(BUILD)/asan/tests/%)
 
-.PHONY: all deps deps-report test test-plain test-asan bench report clean
+.PHONY: all deps deps-report test bench report clean
 .DELETE_ON_ERROR:
+.SECONDARY:
 
 all: $(BUILD)/slewvop
 
@@ -54,6 +55,85 @@ test: deps-report $(BUILD)/slewvop $(TESTS) $(BUILD)/asan/slewvop $(TESTS_SAN)
 
 bench: $(BUILD)/bench
 	@$(BUILD)/bench
+
+# ---------------------------------------------------------------- report
+# Every number and figure of report.pdf is computed here, from the case files.
+R       := $(BUILD)/report
+SV      := $(BUILD)/slewvop
+CASES   := 1 2 3 4 5 6 7 8
+PCASES  := 1 2 3 4
+PY      := $(shell command -v python3 || echo /usr/bin/python3)
+# the PDF's dates: the last commit's time, so that a rebuild gives the same bytes
+EPOCH   := $(shell git log -1 --format=%ct 2>/dev/null || echo 1767225600)
+TEXENV  := SOURCE_DATE_EPOCH=$(EPOCH) FORCE_SOURCE_DATE=1 TZ=UTC
+# cairo writes the current time into each figure PDF: replace it, same length
+NORMPDF  = LC_ALL=C perl -pi -e 's/\(D:\d{14}/(D:19700101000000/g' $(1)
+
+FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex
+FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
+          $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
+          $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex
+
+report: report.pdf
+
+$(R)/data/case%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format tsv --points 1201 -o $@ 2>/dev/null
+$(R)/data/orbit%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format tsv --to orbit --points 4001 -o $@ 2>/dev/null
+$(R)/data/compare%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format json --points 2001 -o $@ 2>/dev/null
+$(R)/data/check%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --radians paper -o $@
+$(R)/data/exactcheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --radians exact -o $@ || true
+
+$(R)/tex/solve%.tex: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --format tex -o $@ 2>/dev/null
+$(R)/tex/exact%.tex: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --format tex --radians exact -o $@ 2>/dev/null
+$(R)/tex/trace%.tex: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) trace $< --format tex -o $@
+$(R)/tex/check%.tex: $(R)/data/check%.tsv scripts/report_tables.py
+	$(PY) scripts/report_tables.py check $< > $@.tmp && mv $@.tmp $@
+$(R)/tex/exactcheck%.tex: $(R)/data/exactcheck%.tsv scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py checksummary $< > $@.tmp && mv $@.tmp $@
+$(R)/tex/checksummary.tex: $(PCASES:%=$(R)/data/check%.tsv) scripts/report_tables.py
+	$(PY) scripts/report_tables.py checksummary $(PCASES:%=$(R)/data/check%.tsv) > $@.tmp && mv $@.tmp $@
+$(R)/tex/accuracy.tex: $(CASES:%=$(R)/data/compare%.json) scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py accuracy $(CASES:%=$(R)/data/compare%.json) > $@.tmp && mv $@.tmp $@
+$(R)/tex/errata.tex: paper/errata.tsv scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py errata $< > $@.tmp && mv $@.tmp $@
+$(R)/tex/versions.tex: scripts/report_tables.py | deps-report
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py versions > $@.tmp && mv $@.tmp $@
+
+$(R)/fig/case%.tex: $(R)/data/case%.tsv figures/case.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'; dt=$$($(SV) solve cases/case$*.ini --format json 2>/dev/null | sed -n 's/.*\"delta_theta\": \([0-9.e-]*\).*/\1/p' | head -1)*180/pi" figures/case.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/orbit.tex: $(PCASES:%=$(R)/data/orbit%.tsv) figures/orbit.gp | deps-report
+	gnuplot -e "dir='$(R)/data'; out='$@'" figures/orbit.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/errors.tex: $(CASES:%=$(R)/data/case%.tsv) figures/errors.gp | deps-report
+	gnuplot -e "dir='$(R)/data'; out='$@'" figures/errors.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+
+report.pdf: report.tex $(FRAGS) $(FIGS) | deps-report
+	@mkdir -p $(R)/latex
+	$(TEXENV) latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=$(R)/latex report.tex > $(R)/latexmk.log 2>&1 \
+	  || { tail -40 $(R)/latexmk.log; exit 1; }
+	cp $(R)/latex/report.pdf $@
 
 clean:
 	rm -rf $(BUILD) report.pdf

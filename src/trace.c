@@ -5,6 +5,7 @@
 #include "printer.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -32,8 +33,17 @@ static void val(tr *t, const char *name, const char *texname, double v)
 
 static void check(tr *t, const char *what, double v)
 {
-    if (t->tex)
-        sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: $%.3g$.\n", what, v);
+    if (t->tex) {
+        char num[64];
+        snprintf(num, sizeof num, "%.3g", v == 0 ? 0.0 : v);
+        char *e = strchr(num, 'e');
+        if (e) {
+            *e = '\0';
+            sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: $%s\\times10^{%d}$.\n", what, num, atoi(e + 1));
+        } else {
+            sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: $%s$.\n", what, num);
+        }
+    }
     else
         sv_buf_printf(t->b, "  check: %s: %.3g\n", what, v);
 }

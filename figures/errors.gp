@@ -1,0 +1,18 @@
+# figures/errors.gp -- error of the closed form (analytic - numerical) of psi
+# and u against theta over 1/12 orbit, one panel per case.
+# Called as: gnuplot -e "dir='build/report/data'; out='...tex'" figures/errors.gp
+set terminal cairolatex pdf size 16cm,20cm
+set output out
+set multiplot layout 4,2
+set xrange [0:30]
+set grid lc rgb '#dddddd'
+set key top left samplen 1.5
+set format y '%.0t{\small e}%T'
+do for [k=1:8] {
+    f = sprintf('%s/case%d.tsv', dir, k)
+    set title sprintf('Case %d', k) offset 0,-0.8
+    if (k >= 7) { set xlabel '$\theta$ (deg)' } else { unset xlabel }
+    plot f using ($1*180/pi):($3-$2) with lines lw 1.5 lc rgb '#1f5fa8' title '$\psi$', \
+         f using ($1*180/pi):($6-$5) with lines lw 1.5 lc rgb '#27ae60' title '$u$'
+}
+unset multiplot
