@@ -102,11 +102,13 @@ $(R)/tex/trace%.tex: cases/case%.ini $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) trace $< --format tex -o $@
 $(R)/tex/check%.tex: $(R)/data/check%.tsv scripts/report_tables.py
+	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py check $< > $@.tmp && mv $@.tmp $@
 $(R)/tex/exactcheck%.tex: $(R)/data/exactcheck%.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py checksummary $< > $@.tmp && mv $@.tmp $@
 $(R)/tex/checksummary.tex: $(PCASES:%=$(R)/data/check%.tsv) scripts/report_tables.py
+	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py checksummary $(PCASES:%=$(R)/data/check%.tsv) > $@.tmp && mv $@.tmp $@
 $(R)/tex/accuracy.tex: $(CASES:%=$(R)/data/compare%.json) scripts/report_tables.py
 	@mkdir -p $(dir $@)
@@ -123,9 +125,11 @@ $(R)/fig/case%.tex: $(R)/data/case%.tsv figures/case.gp | deps-report
 	gnuplot -e "data='$<'; out='$@'; dt=$$($(SV) solve cases/case$*.ini --format json 2>/dev/null | sed -n 's/.*\"delta_theta\": \([0-9.e-]*\).*/\1/p' | head -1)*180/pi" figures/case.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 $(R)/fig/orbit.tex: $(PCASES:%=$(R)/data/orbit%.tsv) figures/orbit.gp | deps-report
+	@mkdir -p $(dir $@)
 	gnuplot -e "dir='$(R)/data'; out='$@'" figures/orbit.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 $(R)/fig/errors.tex: $(CASES:%=$(R)/data/case%.tsv) figures/errors.gp | deps-report
+	@mkdir -p $(dir $@)
 	gnuplot -e "dir='$(R)/data'; out='$@'" figures/errors.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 
