@@ -137,6 +137,10 @@ report.pdf: report.tex $(FRAGS) $(FIGS) | deps-report
 	@mkdir -p $(R)/latex
 	$(TEXENV) latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=$(R)/latex report.tex > $(R)/latexmk.log 2>&1 \
 	  || { tail -40 $(R)/latexmk.log; exit 1; }
+	@# latexmk sometimes stops one run early with labels still moving: finish the job
+	@for i in 1 2 3; do grep -q 'Rerun to get' $(R)/latex/report.log || break; \
+	  $(TEXENV) latexmk -g -pdf -interaction=nonstopmode -halt-on-error -outdir=$(R)/latex report.tex >> $(R)/latexmk.log 2>&1 \
+	  || { tail -40 $(R)/latexmk.log; exit 1; }; done
 	cp $(R)/latex/report.pdf $@
 
 clean:
