@@ -7,7 +7,7 @@ set multiplot layout 4,2
 set xrange [0:30]
 set grid lc rgb '#dddddd'
 set key top left samplen 1.5
-set format y '%.0t{\small e}%T'
+set format y '$%.1t{\times}10^{%T}$'
 do for [k=1:8] {
     f = sprintf('%s/case%d.tsv', dir, k)
     set title sprintf('Case %d', k) offset 0,-0.8

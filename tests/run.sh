@@ -25,5 +25,9 @@ for b in "$@"; do
         [ -f "$s" ] && run "$s:$b" bash "$s" "$b/slewvop"
     done
 done
+# once, not per build: the report (builds it twice in clean copies)
+for s in tests/once_*.sh; do
+    [ -f "$s" ] && run "$s" bash "$s"
+done
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
