@@ -35,26 +35,27 @@ $(BUILD)/asan/obj/%.o: src/%.c $(wildcard src/*.h) | deps
 	$(CC) $(WARN) -O1 -g $(SAN) $(GSL_CFLAGS) -c $< -o $@
 
 $(BUILD)/slewvop: $(BUILD)/obj/main.o $(LIBOBJ)
-	$(CC) $(OPT) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(OPT) $^ $(GSL_LIBS) -lm -pthread -o $@
 $(BUILD)/asan/slewvop: $(BUILD)/asan/obj/main.o $(LIBOBJ_SAN)
-	$(CC) $(SAN) $^ $(GSL_LIBS) -lm -o $@
+	$(CC) $(SAN) $^ $(GSL_LIBS) -lm -pthread -o $@
 
 $(BUILD)/tests/%: tests/%.c tests/check.h $(LIBOBJ)
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -o $@
+	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -pthread -o $@
 $(BUILD)/asan/tests/%: tests/%.c tests/check.h $(LIBOBJ_SAN)
 	@mkdir -p $(dir $@)
-	$(CC) $(WARN) -O1 -g $(SAN) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ_SAN) $(GSL_LIBS) -lm -o $@
+	$(CC) $(WARN) -O1 -g $(SAN) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ_SAN) $(GSL_LIBS) -lm -pthread -o $@
 
 $(BUILD)/bench: tests/bench.c $(LIBOBJ)
-	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -o $@
+	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -pthread -o $@
 
 # make test: the whole suite, then again under ASan/UBSan; ends "N passed, N failed".
 test: deps-report $(BUILD)/slewvop $(TESTS) $(BUILD)/asan/slewvop $(TESTS_SAN)
 	@tests/run.sh $(BUILD) $(BUILD)/asan
 
-bench: $(BUILD)/bench
-	@$(BUILD)/bench
+bench: $(BUILD)/bench $(BUILD)/slewvop
+	@$(BUILD)/bench | tee $(BUILD)/bench.txt
+	@/usr/bin/python3 scripts/bench_scipy.py cases/case1.ini $$(sed -n 's/^case1-rk8pd-ms //p' $(BUILD)/bench.txt)
 
 # ---------------------------------------------------------------- report
 # Every number and figure of report.pdf is computed here, from the case files.
@@ -69,7 +70,8 @@ TEXENV  := SOURCE_DATE_EPOCH=$(EPOCH) FORCE_SOURCE_DATE=1 TZ=UTC
 # cairo writes the current time into each figure PDF: replace it, same length
 NORMPDF  = LC_ALL=C perl -pi -e 's/\(D:\d{14}/(D:19700101000000/g' $(1)
 
-FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex
+FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $(R)/fig/validity.tex \
+          $(R)/fig/workprec.tex
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex
@@ -131,6 +133,27 @@ $(R)/fig/orbit.tex: $(PCASES:%=$(R)/data/orbit%.tsv) figures/orbit.gp | deps-rep
 $(R)/fig/errors.tex: $(CASES:%=$(R)/data/case%.tsv) figures/errors.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "dir='$(R)/data'; out='$@'" figures/errors.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+
+$(R)/data/sweep_rv.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary delta_theta=4deg:12deg:33 --vary r_v=30:150:25 -o $@
+$(R)/data/sweep_el.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary delta_theta=4deg:12deg:33 --vary length_ratio=1.5:6:19 -o $@
+$(R)/data/marks.tsv: $(CASES:%=cases/case%.ini) scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py casemarks $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+$(R)/data/workprec.tsv: cases/case1.ini $(SV) scripts/workprec.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/workprec.py $(SV) $< > $@.tmp && mv $@.tmp $@
+$(R)/fig/validity.tex: $(R)/data/sweep_rv.tsv $(R)/data/sweep_el.tsv $(R)/data/marks.tsv figures/validity.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "rv='$(R)/data/sweep_rv.tsv'; el='$(R)/data/sweep_el.tsv'; marks='$(R)/data/marks.tsv'; out='$@'" figures/validity.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/workprec.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 
 report.pdf: report.tex $(FRAGS) $(FIGS) | deps-report

@@ -7,6 +7,7 @@ Standard library only.  Subcommands (each writes LaTeX to stdout):
   checksummary CHECK.tsv...  one summary line per case and the totals
   errata ERRATA.tsv          the errata ledger
   versions                   tool versions (gcc, GSL, gnuplot, pdfTeX, latexmk)
+  casemarks CASE.ini...      TSV "case delta_theta_deg r_v length_ratio" for the maps
 """
 import json
 import re
@@ -119,13 +120,26 @@ def versions():
     return '\n'.join(out)
 
 
+def casemarks(paths):
+    import configparser
+    out = []
+    for p in paths:
+        cp = configparser.ConfigParser(inline_comment_prefixes=(';', '#'))
+        cp.read(p)
+        k = re.sub(r'.*case(\d+)\.ini$', r'\1', p)
+        dt = cp['slew']['delta_theta'].split()
+        deg = float(dt[0]) if dt[1] == 'deg' else float(dt[0]) * 180 / 3.141592653589793
+        out.append('%s\t%g\t%g\t%g' % (k, deg, float(cp['spacecraft']['r_v']), float(cp['spacecraft']['length_ratio'])))
+    return '\n'.join(out)
+
+
 def main(argv):
     if len(argv) < 2:
         sys.exit(__doc__)
     cmd, args = argv[1], argv[2:]
     fn = {'accuracy': lambda: accuracy(args), 'check': lambda: check(args[0]),
           'checksummary': lambda: checksummary(args), 'errata': lambda: errata(args[0]),
-          'versions': versions}.get(cmd)
+          'versions': versions, 'casemarks': lambda: casemarks(args)}.get(cmd)
     if fn is None:
         sys.exit('report_tables: unknown subcommand %r' % cmd)
     sys.stdout.write(fn() + '\n')

@@ -289,13 +289,6 @@ static void rates(const sv_linear *L, const double F[4], const double G[4], doub
 
 /* ---------- after the slew: phase averages of f*, g* (38)-(39) ---------- */
 
-typedef struct {
-    const sv_solution *s;
-    const sv_after *a;
-    int which;
-    double t2;
-    const gsl_integration_glfixed_table *tab;
-} tor_ctx;
 
 static void fg_after(const sv_solution *s, const sv_after *A, double t1, double t2, double *f, double *g)
 {
@@ -320,41 +313,39 @@ static void fg_after(const sv_solution *s, const sv_after *A, double t1, double 
     *g = 3 * S2 * x.p * x.p + 2 * W2 * x.p * x.p * x.p - kb * sin(af) * (2 * x.dp + x.dp * x.dp);
 }
 
-static double tor_inner(double t1, void *p)
-{
-    const tor_ctx *t = p;
-    double f, g;
-    fg_after(t->s, t->a, t1, t->t2, &f, &g);
-    int j = t->which & 3;
-    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t->t2) : cos(t->t2);
-    return (t->which < 4 ? f : g) * w;
-}
-
-static double tor_outer(double t2, void *p)
-{
-    tor_ctx *t = p;
-    t->t2 = t2;
-    gsl_function F = {tor_inner, t};
-    return gsl_integration_glfixed(&F, 0, 2 * M_PI, t->tab);
-}
-
 /* Averages over both free phases tau1, tau2 in [0, 2pi)^2 (the long-time
  * average for incommensurate omega_p, omega_v).  f*, g* are trigonometric
- * polynomials of degree <= 4 in each phase, so a 32-point Gauss-Legendre
- * rule per dimension (exact for algebraic degree 63) is accurate to
- * round-off. */
+ * polynomials of degree <= 4 in each phase, so GSL's 32-point
+ * Gauss-Legendre rule in each dimension (exact for algebraic degree 63) is
+ * accurate to round-off.  The eight averages share the nodes, so f*, g* are
+ * evaluated once per node (nodes and weights from
+ * gsl_integration_glfixed_point). */
 static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
 {
-    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(32);
+    enum { NG = 32 };
+    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(NG);
     if (!tab)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
-    for (int j = 0; j < 8; j++) {
-        tor_ctx t = {s, A, j, 0, tab};
-        gsl_function F = {tor_outer, &t};
-        double r = gsl_integration_glfixed(&F, 0, 2 * M_PI, tab);
-        (j < 4 ? A->F : A->G)[j & 3] = r / (4 * M_PI * M_PI);
-    }
+    double x[NG], w[NG], sum[8] = {0};
+    for (int i = 0; i < NG; i++)
+        gsl_integration_glfixed_point(0, 2 * M_PI, (size_t)i, &x[i], &w[i], tab);
     gsl_integration_glfixed_table_free(tab);
+    for (int j = 0; j < NG; j++) {
+        double s2 = sin(x[j]), c2 = cos(x[j]);
+        for (int i = 0; i < NG; i++) {
+            double f, g, s1 = sin(x[i]), c1 = cos(x[i]), ww = w[i] * w[j];
+            fg_after(s, A, x[i], x[j], &f, &g);
+            double m[4] = {s1, c1, s2, c2};
+            for (int k = 0; k < 4; k++) {
+                sum[k] += ww * f * m[k];
+                sum[4 + k] += ww * g * m[k];
+            }
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        A->F[k] = sum[k] / (4 * M_PI * M_PI);
+        A->G[k] = sum[4 + k] / (4 * M_PI * M_PI);
+    }
     return 0;
 }
 

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L
 /* cli.c -- argument parsing and the subcommands (see cli.h). */
 #include "cli.h"
 #include "butenin.h"
@@ -7,6 +8,7 @@
 #include "trace.h"
 #include "validity.h"
 #include "printed.h"
+#include "sweep.h"
 #include "printer.h"
 #include "integrator.h"
 #include "output.h"
@@ -16,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 typedef struct {
     const char *cmd;
@@ -31,6 +34,11 @@ typedef struct {
     int ascii;
     int linear;
     const char *ledger;
+    const char *vary[2];
+    int nvary;
+    long jobs;
+    int stats;
+    long max_steps;
 } opts;
 
 static int die(const char *fmt, const char *a, const char *b)
@@ -63,6 +71,7 @@ static const char *help_main =
     "  check CASE.ini PRINTED  the paper's printed numbers against ours\n"
     "  compare CASE.ini     accuracy of the closed form against the numerics\n"
     "  trace CASE.ini       the method step by step, for teaching\n"
+    "  sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid\n"
     "\n"
     "'slewvop COMMAND --help' describes each command.\n";
 
@@ -84,7 +93,11 @@ static const char *help_integrate =
     "  --points N             rows, N >= 2 (default 1001)\n"
     "  --tol T                absolute and relative tolerance (default 1e-10)\n"
     "  --stepper S            GSL stepper (default rk8pd)\n"
-    "  -o FILE                write FILE atomically instead of stdout\n";
+    "  -o FILE                write FILE atomically instead of stdout\n"
+    "  --max-steps N          step budget per phase (default 1e7); past it the\n"
+    "                         integration fails with a message\n"
+    "  --stats                print 'slewvop: stats: steps N failed N rhs N jac N'\n"
+    "                         on stderr (the integrator's work)\n";
 
 static const char *help_solve =
     "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex]\n"
@@ -141,6 +154,20 @@ static const char *help_trace =
     "\n"
     "Walks through Butenin's method for one case, step by step: each step headed\n"
     "by its equation numbers, with its intermediate values and a one-line check.\n";
+
+static const char *help_sweep =
+    "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
+    "         [--radians paper|exact] [-j N] [-o FILE]\n"
+    "\n"
+    "Solves and integrates the case at every point of a grid over one or two\n"
+    "case values (N points from FROM to TO inclusive, in the case file's units:\n"
+    "e.g. --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4) and writes TSV:\n"
+    "a '#' header naming the columns (the varied values, then psi_max psi_rel\n"
+    "u_max u_rel status), one row per point, the first KEY varying slowest.\n"
+    "Errors are against the numerical solution over 1/12 orbit (401 points);\n"
+    "_rel is max error over half the peak-to-peak of the numerical response.\n"
+    "  -j N  worker threads (default: the number of cores); the output does\n"
+    "        not depend on it.  A progress line goes to stderr on a terminal.\n";
 
 /* ---- option parsing ---- */
 
@@ -226,8 +253,8 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 o->points = n;
             } else if (strcmp(name, "--tol") == 0) {
                 double t;
-                if (parse_double(val, &t) || !(t > 0) || t >= 1)
-                    return die("%s: --tol: '%s' is not a number in (0, 1)", o->cmd, val);
+                if (parse_double(val, &t) || !(t >= 1e-15) || t >= 1)
+                    return die("%s: --tol: '%s' is not a number in [1e-15, 1)", o->cmd, val);
                 o->tol = t;
             } else if (strcmp(name, "--stepper") == 0) {
                 if (!sv_stepper_known(val))
@@ -239,8 +266,24 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 o->format = val;
             } else if (strcmp(name, "--ascii") == 0) {
                 o->ascii = 1;
+            } else if (strcmp(name, "--vary") == 0) {
+                if (o->nvary >= 2)
+                    return die("%s: --vary: at most two%s", o->cmd, "");
+                o->vary[o->nvary++] = val;
+            } else if (strcmp(name, "-j") == 0) {
+                long j;
+                if (parse_long(val, &j) || j < 1 || j > 64)
+                    return die("%s: -j: '%s' is not an integer from 1 to 64", o->cmd, val);
+                o->jobs = j;
             } else if (strcmp(name, "--ledger") == 0) {
                 o->ledger = val;
+            } else if (strcmp(name, "--max-steps") == 0) {
+                long n;
+                if (parse_long(val, &n) || n < 1 || n > 1000000000)
+                    return die("%s: --max-steps: '%s' is not an integer from 1 to 1e9", o->cmd, val);
+                o->max_steps = n;
+            } else if (strcmp(name, "--stats") == 0) {
+                o->stats = 1;
             } else if (strcmp(name, "--linear") == 0) {
                 o->linear = 1;
             }
@@ -286,7 +329,7 @@ static double *grid(double end, long n)
 static int cmd_integrate(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
-                                   {"--stepper", 1}, {"-o", 1}, {NULL, 0}};
+                                   {"--stepper", 1}, {"-o", 1}, {"--stats", 0}, {"--max-steps", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 1, help_integrate, &o);
     if (r)
@@ -305,9 +348,10 @@ static int cmd_integrate(int argc, char **argv)
         free(y);
         return die("%s: out of memory for %s points", o.cmd, "--points");
     }
-    sv_integ_opts io = {o.stepper, o.tol};
+    sv_integ_opts io = {o.stepper, o.tol, (unsigned long)o.max_steps};
+    sv_integ_stats st;
     int rc = 0;
-    if (sv_integrate(&c, &io, t, (size_t)o.points, y, NULL, &e)) {
+    if (sv_integrate(&c, &io, t, (size_t)o.points, y, &st, &e)) {
         char msg[1400];
         snprintf(msg, sizeof msg, "%s: %s", o.pos[0], e.msg);
         fprintf(stderr, "slewvop: %s\n", msg);
@@ -318,6 +362,8 @@ static int cmd_integrate(int argc, char **argv)
         sv_buf_state_table(&b, t, y, (size_t)o.points);
         if (sv_buf_commit(&b, o.out, &e))
             rc = fail(&e);
+        else if (o.stats)
+            fprintf(stderr, "slewvop: stats: steps %lu failed %lu rhs %lu jac %lu\n", st.steps, st.failed, st.evals, st.jac);
         sv_buf_free(&b);
     }
     free(t);
@@ -516,7 +562,7 @@ static int cmd_compare(int argc, char **argv)
     double end;
     if (resolve_end(&o, &c, &end))
         return 1;
-    sv_integ_opts io = {o.stepper, o.tol};
+    sv_integ_opts io = {o.stepper, o.tol, 0};
     sv_comparison cmp;
     sv_error e;
     int keep = strcmp(o.format, "tsv") == 0;
@@ -586,6 +632,39 @@ static int cmd_trace(int argc, char **argv)
     return rc;
 }
 
+/* ---- sweep ---- */
+
+static int cmd_sweep(int argc, char **argv)
+{
+    static const optspec spec[] = {{"--radians", 1}, {"--vary", 1}, {"-j", 1}, {"-o", 1}, {NULL, 0}};
+    opts o;
+    int r = parse_opts(argc, argv, spec, 1, help_sweep, &o);
+    if (r)
+        return r == 2 ? 0 : 1;
+    if (o.nvary == 0)
+        return die("%s: --vary KEY=FROM:TO:N is required%s", o.cmd, "");
+    sv_vary v[2];
+    sv_error e;
+    for (int k = 0; k < o.nvary; k++)
+        if (sv_vary_parse(o.vary[k], &v[k], &e))
+            return fail(&e);
+    if (o.nvary == 2 && strcmp(v[0].key, v[1].key) == 0)
+        return die("%s: --vary: '%s' given twice", o.cmd, v[0].key);
+    sv_case c;
+    if (sv_case_read(o.pos[0], o.rad, &c, &e))
+        return fail(&e);
+    long jobs = o.jobs ? o.jobs : sysconf(_SC_NPROCESSORS_ONLN);
+    sv_buf b;
+    sv_buf_init(&b);
+    int rc = 0;
+    if (sv_sweep(&c, o.rad, v, o.nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e))
+        rc = fail(&e);
+    else if (sv_buf_commit(&b, o.out, &e))
+        rc = fail(&e);
+    sv_buf_free(&b);
+    return rc;
+}
+
 /* ---- dispatch ---- */
 
 typedef struct {
@@ -600,6 +679,7 @@ static const command commands[] = {
     {"check", cmd_check},
     {"compare", cmd_compare},
     {"trace", cmd_trace},
+    {"sweep", cmd_sweep},
     {NULL, NULL},
 };
 

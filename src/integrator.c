@@ -80,8 +80,8 @@ static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, doubl
         if (x->bad)
             return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: singular mass matrix of (%s)",
                            *t, x->after ? "14)-(15" : "12)-(13");
-        return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: %s (GSL status %d)",
-                       *t, gsl_strerror(st), st);
+        return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: %s (GSL status %d)%s",
+                       *t, gsl_strerror(st), st, st == GSL_EMAXITER ? "; raise --max-steps or loosen --tol" : "");
     }
     for (int i = 0; i < 4; i++)
         if (!gsl_finite(y[i]))
@@ -95,8 +95,8 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
     const gsl_odeiv2_step_type *T = step_type(o->stepper);
     if (!T)
         return sv_fail(err, NULL, 0, "--stepper", "unknown stepper '%s'", o->stepper);
-    if (!(o->tol > 0) || !gsl_finite(o->tol))
-        return sv_fail(err, NULL, 0, "--tol", "tolerance must be a positive number");
+    if (!(o->tol >= 1e-15 && o->tol < 1))
+        return sv_fail(err, NULL, 0, "--tol", "tolerance %.3g is outside [1e-15, 1)", o->tol);
     ode_ctx x;
     memset(&x, 0, sizeof x);
     sv_model_init(&x.m, c);
@@ -107,7 +107,7 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
     if (!d)
         return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
-    gsl_odeiv2_driver_set_nmax(d, 50000000);
+    gsl_odeiv2_driver_set_nmax(d, o->max_steps ? o->max_steps : SV_DEFAULT_MAX_STEPS);
     unsigned long steps = 0, failed = 0;
     int rc = 0;
     for (size_t j = 0; j < n && rc == 0; j++) {
@@ -125,7 +125,7 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
             d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
             if (!d)
                 return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
-            gsl_odeiv2_driver_set_nmax(d, 50000000);
+            gsl_odeiv2_driver_set_nmax(d, o->max_steps ? o->max_steps : SV_DEFAULT_MAX_STEPS);
         }
         rc = advance(d, &x, &t, tj, y, err);
         if (rc == 0)

@@ -18,7 +18,10 @@
 typedef struct {
     const char *stepper; /* rk8pd (default), rkf45, rkck, msadams, msbdf */
     double tol;          /* default 1e-10 */
+    unsigned long max_steps; /* per phase; 0: SV_DEFAULT_MAX_STEPS */
 } sv_integ_opts;
+
+#define SV_DEFAULT_MAX_STEPS 10000000UL
 
 typedef struct {
     unsigned long steps;  /* accepted + rejected steps reported by gsl_odeiv2_evolve */

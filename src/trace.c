@@ -209,7 +209,7 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
         sv_print_expression(b, s, 0, 1, SV_STYLE_UNICODE);
         sv_buf_puts(b, "\n");
     }
-    sv_integ_opts io = {"rk8pd", 1e-10};
+    sv_integ_opts io = {"rk8pd", 1e-10, 0};
     sv_comparison cmp;
     if (sv_compare(s, &io, c->dtheta, 401, 0, &cmp, err))
         return -1;

@@ -1,24 +1,29 @@
 #define _POSIX_C_SOURCE 200809L
 /* bench -- `make bench`: steps, right-hand-side evaluations and CPU time of
- * the integration of each case over a full orbit (not part of make test). */
+ * the integration of each case over a full orbit for three steppers, the time
+ * of one solve, and the sweep throughput (not part of make test).  The last
+ * line is "case1-rk8pd-ms X" for the scipy comparison. */
+#include "butenin.h"
 #include "caseini.h"
 #include "integrator.h"
+#include "sweep.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
-static double cpu(void)
+static double clk(clockid_t id)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    clock_gettime(id, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 int main(void)
 {
     const char *steppers[] = {"rk8pd", "rkf45", "msadams"};
-    printf("%-8s %-5s %8s %8s %8s %10s\n", "stepper", "case", "steps", "failed", "rhs", "cpu_ms");
+    double case1_ms = 0;
+    printf("%-8s %-5s %8s %8s %8s %10s %12s\n", "stepper", "case", "steps", "failed", "rhs", "cpu_ms", "end_err");
     for (int s = 0; s < 3; s++) {
         double total = 0;
         for (int k = 1; k <= 8; k++) {
@@ -30,21 +35,50 @@ int main(void)
                 fprintf(stderr, "bench: %s\n", e.msg);
                 return 1;
             }
-            double t[2] = {0, 2 * M_PI}, y[2][4];
-            sv_integ_opts o = {steppers[s], SV_DEFAULT_TOL};
+            double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
+            sv_integ_opts ref = {"rkck", 1e-13, 0};
+            sv_integrate(&c, &ref, t, 2, yr, NULL, &e);
+            sv_integ_opts o = {steppers[s], SV_DEFAULT_TOL, 0};
             sv_integ_stats st;
             const int reps = 20;
-            double t0 = cpu();
+            double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
             for (int r = 0; r < reps; r++)
                 if (sv_integrate(&c, &o, t, 2, y, &st, &e)) {
                     fprintf(stderr, "bench: %s: %s\n", path, e.msg);
                     return 1;
                 }
-            double ms = (cpu() - t0) / reps * 1e3;
+            double ms = (clk(CLOCK_PROCESS_CPUTIME_ID) - t0) / reps * 1e3;
             total += ms;
-            printf("%-8s %-5d %8lu %8lu %8lu %10.3f\n", steppers[s], k, st.steps, st.failed, st.evals, ms);
+            if (s == 0 && k == 1)
+                case1_ms = ms;
+            double err = fmax(fabs(y[1][0] - yr[1][0]), fabs(y[1][2] - yr[1][2]));
+            printf("%-8s %-5d %8lu %8lu %8lu %10.3f %12.2e\n", steppers[s], k, st.steps, st.failed, st.evals, ms, err);
         }
         printf("%-8s all 8 cases, one orbit each, tol %.0e: %.2f ms CPU\n", steppers[s], SV_DEFAULT_TOL, total);
     }
+    /* one solve */
+    sv_case c;
+    sv_error e;
+    sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e);
+    static sv_solution sol;
+    double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
+    for (int r = 0; r < 50; r++)
+        sv_solve(&c, NULL, &sol, &e);
+    printf("solve (all coefficients of (17)-(53)), case 1: %.3f ms CPU\n", (clk(CLOCK_PROCESS_CPUTIME_ID) - t0) / 50 * 1e3);
+    /* sweep throughput */
+    sv_vary v[2];
+    sv_vary_parse("delta_theta=5deg:10deg:40", &v[0], &e);
+    sv_vary_parse("r_v=60:120:40", &v[1], &e);
+    for (int jobs = 1; jobs <= 2; jobs++) {
+        sv_buf b;
+        sv_buf_init(&b);
+        double w0 = clk(CLOCK_MONOTONIC);
+        sv_sweep(&c, SV_RAD_PAPER, v, 2, jobs, 0, &b, &e);
+        double wall = clk(CLOCK_MONOTONIC) - w0;
+        printf("sweep 40 x 40 around case 1, -j %d: %.2f s wall, %.0f points/s (100 x 100: %.1f s)\n", jobs, wall,
+               1600 / wall, wall * 10000 / 1600);
+        sv_buf_free(&b);
+    }
+    printf("case1-rk8pd-ms %.4f\n", case1_ms);
     return 0;
 }

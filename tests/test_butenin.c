@@ -155,9 +155,9 @@ int main(void)
         static double t[NP], yn[NP][4];
         for (int j = 0; j < NP; j++)
             t[j] = M_PI / 6 * j / (NP - 1);
-        sv_integ_opts o = {"rk8pd", 1e-11};
+        sv_integ_opts o = {"rk8pd", 1e-11, 0};
         sv_integrate(&C, &o, t, NP, yn, NULL, &e);
-        double mx[2][2] = {{0, 0}, {0, 0}}, rms[2] = {0, 0}, lmx[2] = {0, 0};
+        double mx[2][2] = {{0, 0}, {0, 0}}, rms[2] = {0, 0}, lmx[2] = {0, 0}, lmxa = 0;
         int nd = 0;
         for (int j = 0; j < NP; j++) {
             double ya2[4], yl[4];
@@ -170,6 +170,8 @@ int main(void)
                 if (!after) {
                     rms[c] += d * d;
                     lmx[c] = fmax(lmx[c], fabs(yl[2 * c] - yn[j][2 * c]));
+                } else if (c == 0) {
+                    lmxa = fmax(lmxa, fabs(yl[0] - yn[j][0]));
                 }
             }
             nd += !after;
@@ -181,6 +183,8 @@ int main(void)
         snprintf(name, sizeof name, "case%d: after the slew to 1/12 orbit max|psi err| %.2e, max|u err| %.2e", k,
                  mx[1][0], mx[1][1]);
         check_below(name, fmax(mx[1][0], mx[1][1]), 1e-2, "measured bound, 1/12 orbit");
+        snprintf(name, sizeof name, "case%d: after the slew (52) beats the linear solution in psi (%.2e vs %.2e)", k, mx[1][0], lmxa);
+        check_below(name, mx[1][0], lmxa, "report section 5 claim");
     }
     return check_done("test_butenin");
 }

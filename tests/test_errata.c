@@ -142,7 +142,7 @@ int main(void)
         static double t[NP], y[NP][4];
         for (int j = 0; j < NP; j++)
             t[j] = C1.dtheta + (2 * M_PI - C1.dtheta) * j / (NP - 1);
-        sv_integ_opts o = {"rk8pd", 1e-11};
+        sv_integ_opts o = {"rk8pd", 1e-11, 0};
         if (sv_integrate(&C1, &o, t, NP, y, NULL, &err) == 0) {
             double mean = 0;
             for (int j = 0; j < NP; j++)

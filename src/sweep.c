@@ -1,0 +1,228 @@
+#define _POSIX_C_SOURCE 200809L
+/* sweep.c -- parameter grids (see sweep.h). */
+#include "sweep.h"
+#include "butenin.h"
+#include "caseini.h"
+#include "compare.h"
+#include <errno.h>
+#include <gsl/gsl_math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const struct { const char *key; int angle; } KEYS[] = {
+    {"epsilon", 0}, {"length_ratio", 0}, {"r_v", 0}, {"J01", 0}, {"J02", 0}, {"J03", 0},
+    {"alpha0", 1}, {"delta_alpha", 1}, {"delta_theta", 1}, {"psi", 1}, {"dpsi", 0}, {"u", 0}, {"du", 0},
+};
+
+/* "NUMBER[deg|rad]" */
+static int parse_val(const char *s, const char *end, int angle, double *v, int *is_deg, const char *spec, sv_error *err)
+{
+    char buf[64];
+    size_t n = (size_t)(end - s);
+    if (n == 0 || n >= sizeof buf)
+        return sv_fail(err, NULL, 0, "--vary", "'%s': empty or too long value", spec);
+    memcpy(buf, s, n);
+    buf[n] = '\0';
+    char *e;
+    errno = 0;
+    double x = strtod(buf, &e);
+    if (e == buf || errno || !gsl_finite(x))
+        return sv_fail(err, NULL, 0, "--vary", "'%s': '%s' is not a finite number", spec, buf);
+    while (*e == ' ')
+        e++;
+    if (angle) {
+        if (strcmp(e, "deg") == 0) *is_deg = 1;
+        else if (strcmp(e, "rad") == 0) *is_deg = 0;
+        else return sv_fail(err, NULL, 0, "--vary", "'%s': an angle needs the unit deg or rad ('%s')", spec, buf);
+    } else if (*e) {
+        return sv_fail(err, NULL, 0, "--vary", "'%s': unexpected text '%s' after the number", spec, e);
+    }
+    *v = x;
+    return 0;
+}
+
+int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err)
+{
+    memset(v, 0, sizeof *v);
+    const char *eq = strchr(spec, '=');
+    if (!eq || eq == spec || (size_t)(eq - spec) >= sizeof v->key)
+        return sv_fail(err, NULL, 0, "--vary", "'%s' is not KEY=FROM:TO:N", spec);
+    memcpy(v->key, spec, (size_t)(eq - spec));
+    int k = -1;
+    for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
+        if (strcmp(KEYS[i].key, v->key) == 0)
+            k = (int)i;
+    if (k < 0)
+        return sv_fail(err, NULL, 0, "--vary", "unknown key '%s' (a case-file key such as delta_theta, r_v, length_ratio, delta_alpha)", v->key);
+    v->angle = KEYS[k].angle;
+    const char *c1 = strchr(eq + 1, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (!c1 || !c2 || strchr(c2 + 1, ':'))
+        return sv_fail(err, NULL, 0, "--vary", "'%s' is not KEY=FROM:TO:N", spec);
+    int d1 = 0, d2 = 0;
+    if (parse_val(eq + 1, c1, v->angle, &v->from, &d1, spec, err) || parse_val(c1 + 1, c2, v->angle, &v->to, &d2, spec, err))
+        return -1;
+    if (v->angle && d1 != d2)
+        return sv_fail(err, NULL, 0, "--vary", "'%s': FROM and TO must have the same unit", spec);
+    v->is_deg = d1;
+    char *e;
+    errno = 0;
+    long n = strtol(c2 + 1, &e, 10);
+    if (e == c2 + 1 || *e || errno || n < 1 || n > 10000)
+        return sv_fail(err, NULL, 0, "--vary", "'%s': N must be an integer from 1 to 10000", spec);
+    v->n = n;
+    return 0;
+}
+
+int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mode mode, sv_error *err)
+{
+    double r = is_deg ? sv_deg_to_rad(x, mode) : x;
+    double deg = is_deg ? x : x * 180 / M_PI;
+    if (strcmp(key, "epsilon") == 0) c->eps = x;
+    else if (strcmp(key, "length_ratio") == 0) c->eps_l = x;
+    else if (strcmp(key, "r_v") == 0) c->r_v = x;
+    else if (strcmp(key, "J01") == 0) c->J01 = x;
+    else if (strcmp(key, "J02") == 0) c->J02 = x;
+    else if (strcmp(key, "J03") == 0) c->J03 = x;
+    else if (strcmp(key, "alpha0") == 0) { c->alpha0 = r; c->alpha0_deg = deg; c->alpha0_is_deg = is_deg; }
+    else if (strcmp(key, "delta_alpha") == 0) { c->dalpha = r; c->dalpha_deg = deg; c->dalpha_is_deg = is_deg; }
+    else if (strcmp(key, "delta_theta") == 0) { c->dtheta = r; c->dtheta_deg = deg; c->dtheta_is_deg = is_deg; }
+    else if (strcmp(key, "psi") == 0) { c->psi_init = r; c->psi_is_deg = is_deg; c->psi_written = x; }
+    else if (strcmp(key, "dpsi") == 0) c->dpsi_init = x;
+    else if (strcmp(key, "u") == 0) c->u_init = x;
+    else if (strcmp(key, "du") == 0) c->du_init = x;
+    else return sv_fail(err, NULL, 0, key, "not a case value");
+    return 0;
+}
+
+typedef struct {
+    double psi_max, psi_rel, u_max, u_rel;
+    char status[96];
+} point_result;
+
+typedef struct {
+    const sv_case *base;
+    sv_radians_mode mode;
+    const sv_vary *v;
+    int nv;
+    long total, next, done;
+    point_result *res;
+    int progress;
+    pthread_mutex_t lock;
+} sweep_ctx;
+
+static double grid_value(const sv_vary *v, long i)
+{
+    return v->n == 1 ? v->from : v->from + (v->to - v->from) * (double)i / (double)(v->n - 1);
+}
+
+static void one_point(const sweep_ctx *x, long idx, point_result *r)
+{
+    sv_case c = *x->base;
+    sv_error e;
+    long rest = idx;
+    for (int k = x->nv - 1; k >= 0; k--) {
+        long i = rest % x->v[k].n;
+        rest /= x->v[k].n;
+        sv_case_set(&c, x->v[k].key, grid_value(&x->v[k], i), x->v[k].is_deg, x->mode, &e);
+    }
+    strcpy(r->status, "ok");
+    if (sv_case_validate("point", &c, &e)) {
+        snprintf(r->status, sizeof r->status, "out-of-range");
+        return;
+    }
+    sv_solution *s = malloc(sizeof *s);
+    if (!s) {
+        strcpy(r->status, "out-of-memory");
+        return;
+    }
+    sv_comparison cmp;
+    sv_integ_opts io = {"rk8pd", 1e-10, 0};
+    if (sv_solve(&c, NULL, s, &e)) {
+        /* the quantity named in the message, without spaces */
+        char q[64] = "degenerate";
+        sscanf(e.msg, "%63[^:]", q);
+        for (char *p = q; *p; p++)
+            if (*p == ' ') *p = '_';
+        snprintf(r->status, sizeof r->status, "degenerate:%s", q);
+    } else if (sv_compare(s, &io, M_PI / 6, SV_SWEEP_POINTS, 0, &cmp, &e)) {
+        strcpy(r->status, "integrator-failed");
+    } else {
+        r->psi_max = cmp.psi.max;
+        r->psi_rel = cmp.psi.relative;
+        r->u_max = cmp.u.max;
+        r->u_rel = cmp.u.relative;
+        if (!gsl_finite(r->psi_max) || !gsl_finite(r->u_max) || !gsl_finite(r->psi_rel) || !gsl_finite(r->u_rel))
+            strcpy(r->status, "non-finite");
+    }
+    free(s);
+}
+
+static void *worker(void *p)
+{
+    sweep_ctx *x = p;
+    for (;;) {
+        pthread_mutex_lock(&x->lock);
+        long idx = x->next++;
+        pthread_mutex_unlock(&x->lock);
+        if (idx >= x->total)
+            break;
+        one_point(x, idx, &x->res[idx]);
+        pthread_mutex_lock(&x->lock);
+        x->done++;
+        if (x->progress && (x->done % 10 == 0 || x->done == x->total))
+            fprintf(stderr, "\rsweep: %ld/%ld points", x->done, x->total);
+        pthread_mutex_unlock(&x->lock);
+    }
+    return NULL;
+}
+
+int sv_sweep(const sv_case *base, sv_radians_mode mode, const sv_vary *v, int nv, int jobs, int progress,
+             sv_buf *out, sv_error *err)
+{
+    long total = 1;
+    for (int k = 0; k < nv; k++)
+        total *= v[k].n;
+    if (total > SV_SWEEP_MAXN)
+        return sv_fail(err, NULL, 0, "--vary", "%ld grid points is more than %d", total, SV_SWEEP_MAXN);
+    sweep_ctx x = {base, mode, v, nv, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
+    x.res = calloc((size_t)total, sizeof *x.res);
+    if (!x.res)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    if (jobs < 1)
+        jobs = 1;
+    if (jobs > 64)
+        jobs = 64;
+    pthread_t th[64];
+    int started = 0;
+    for (int j = 0; j < jobs; j++)
+        if (pthread_create(&th[j], NULL, worker, &x) == 0)
+            started++;
+    if (started == 0)
+        worker(&x);
+    for (int j = 0; j < started; j++)
+        pthread_join(th[j], NULL);
+    if (progress)
+        fputc('\n', stderr);
+    sv_buf_puts(out, "#");
+    for (int k = 0; k < nv; k++)
+        sv_buf_printf(out, " %s%s", v[k].key, v[k].angle ? (v[k].is_deg ? "[deg]" : "[rad]") : "");
+    sv_buf_puts(out, " psi_max psi_rel u_max u_rel status\n");
+    for (long idx = 0; idx < total; idx++) {
+        long rest = idx, ii[2] = {0, 0};
+        for (int k = nv - 1; k >= 0; k--) {
+            ii[k] = rest % v[k].n;
+            rest /= v[k].n;
+        }
+        for (int k = 0; k < nv; k++)
+            sv_buf_printf(out, "%.10g\t", grid_value(&v[k], ii[k]));
+        const point_result *r = &x.res[idx];
+        if (strcmp(r->status, "ok") == 0)
+            sv_buf_printf(out, "%.6e\t%.6e\t%.6e\t%.6e\tok\n", r->psi_max, r->psi_rel, r->u_max, r->u_rel);
+        else
+            sv_buf_printf(out, "-\t-\t-\t-\t%s\n", r->status);
+    }
+    free(x.res);
+    return 0;
+}

@@ -1,0 +1,37 @@
+/* sweep.h -- grids over one or two case values, solving and integrating at
+ * every point.
+ *
+ * --vary KEY=FROM:TO:N : N >= 1 points from FROM to TO inclusive, in the case
+ * file's units (angles need deg or rad, e.g. delta_theta=5deg:10deg:4).
+ * Each point: the case with the varied values (degrees converted with the
+ * --radians mode), validated, solved, and compared with the numerical
+ * solution over 1/12 orbit (SV_SWEEP_POINTS points).  Rows come out in grid
+ * order (first KEY slowest) whatever the number of worker threads, so the
+ * output bytes do not depend on -j.  A point that is out of range or
+ * degenerate gets its reason in the status column and '-' for its errors. */
+#ifndef SV_SWEEP_H
+#define SV_SWEEP_H
+
+#include "error.h"
+#include "output.h"
+#include "params.h"
+
+#define SV_SWEEP_POINTS 401
+#define SV_SWEEP_MAXN 100000
+
+typedef struct {
+    char key[32];
+    double from, to;
+    long n;
+    int angle, is_deg;
+} sv_vary;
+
+int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err);
+
+/* Set one case value given in file units (is_deg for angles). */
+int sv_case_set(sv_case *c, const char *key, double value, int is_deg, sv_radians_mode mode, sv_error *err);
+
+int sv_sweep(const sv_case *base, sv_radians_mode mode, const sv_vary *v, int nv, int jobs, int progress,
+             sv_buf *out, sv_error *err);
+
+#endif
