@@ -218,7 +218,7 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             for (int s2 = 0; s2 < 4; s2++)
                 if (strcmp(sections[s2], f[i].section) == 0)
                     sl = sec_line[s2];
-            return sv_fail(err, name, sl ? sl : lineno, f[i].key, "missing required key in [%s]", f[i].section);
+            return sv_fail(err, name, sl ? sl : (lineno ? lineno : 1), f[i].key, "missing required key in [%s]", f[i].section);
         }
     }
     double v[F_N];

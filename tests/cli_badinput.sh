@@ -1,0 +1,131 @@
+#!/bin/bash
+# cli_badinput.sh SLEWVOP -- every command given each bad case file (and bad
+# flags) exits non-zero with one line "slewvop: FILE:LINE: KEY: reason" on
+# stderr and writes nothing to stdout or to -o FILE.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'chmod -R u+rwx "$T"; rm -rf "$T"' EXIT
+ok()  { echo "PASS $1 [$2]"; }
+bad() { echo "FAIL $1: $3 [$2]"; }
+G=cases/case1.ini
+# mk NAME SED-EXPRESSION : a variant of case 1
+mk() { sed -e "$2" "$G" > "$T/$1.ini"; }
+mk syntax        's/^\[spacecraft\]$/[spacecraft]\nthis line is not ini/'
+mk dupkey        's/^J03 = 0.6$/J03 = 0.6\nJ03 = 0.7/'
+mk unknownkey    's/^r_v = 60 /rv = 60 /'
+mk unknownsec    's/^\[slew\]$/[slow]/'
+mk missingkey    '/^J02 = /d'
+mk emptyvalue    's/^u = 0$/u =/'
+mk trailing      's/^r_v = 60 /r_v = 60x /'
+mk nan           's/^J01 = 0.1$/J01 = nan/'
+mk inf           's/^J01 = 0.1$/J01 = inf/'
+mk neginf        's/^J01 = 0.1$/J01 = -inf/'
+mk hugeexp       's/^J01 = 0.1$/J01 = 1e999/'
+mk underflow     's/^J01 = 0.1$/J01 = 1e-400/'
+mk nounit        's/^alpha0 = 0 deg$/alpha0 = 0/'
+mk wrongunit     's/^alpha0 = 0 deg$/alpha0 = 0 grad/'
+mk unitnotangle  's/^u = 0$/u = 0 rad/'
+mk eps0          's/^epsilon = 0.02 /epsilon = 0 /'
+mk epsneg        's/^epsilon = 0.02 /epsilon = -0.02 /'
+mk epsbig        's/^epsilon = 0.02 /epsilon = 2 /'
+mk len0          's/^length_ratio = 3.0 /length_ratio = 0 /'
+mk rvneg         's/^r_v = 60 /r_v = -60 /'
+mk rv0           's/^r_v = 60 /r_v = 0 /'
+mk dt0           's/^delta_theta = 10 deg$/delta_theta = 0 deg/'
+mk dtneg         's/^delta_theta = 10 deg$/delta_theta = -10 deg/'
+mk dtbig         's/^delta_theta = 10 deg$/delta_theta = 400 deg/'
+mk dabig         's/^delta_alpha = 30 deg$/delta_alpha = 400 deg/'
+mk J0zero        's/^J01 = 0.1$/J01 = 0/'
+mk J3neg         's/^J03 = 0.6$/J03 = -0.6/'
+mk psibig        's/^psi = 0 rad /psi = 2 rad /'
+mk ubig          's/^u = 0$/u = 5/'
+mk hex           's/^r_v = 60 /r_v = 0x3c /'
+mk twodots       's/^J01 = 0.1$/J01 = 0.1.2/'
+mk comma         's/^J02 = 0.5$/J02 = 0,5/'
+mk unitonly      's/^alpha0 = 0 deg$/alpha0 = deg/'
+mk signonly      's/^J01 = 0.1$/J01 = +/'
+mk dupsec        's/^\[initial\]$/[initial]\n[initial]/'
+mk unclosed      's/^\[slew\]$/[slew/'
+mk emptykey      's/^J01 = 0.1$/ = 0.1/'
+mk titlewrong    's/^J01 = 0.1$/J01 = 0.1\ntitle = x/'
+printf 'junk = 1\n' | cat - "$G" > "$T/outside.ini"
+sed 's/^J01 = 0.1$/J01 = 0.1\x01/' "$G" > "$T/control.ini"
+printf '[case]\0title = x\n' > "$T/binary.ini"
+: > "$T/empty.ini"
+head -c 70000 /dev/zero | tr '\0' '#' > "$T/huge.ini"
+{ printf 'title = '; head -c 2000 /dev/zero | tr '\0' 'x'; echo; } | cat <(echo '[case]') - > "$T/longline.ini"
+mkdir "$T/dir.ini"
+# name : expected message part (after "slewvop: FILE")
+declare -A want=(
+ [syntax]=":4: syntax error" [dupkey]=":10: J03: duplicate key" [unknownkey]=":6: rv: unknown key"
+ [unknownsec]=":10: slow: unknown section" [missingkey]=":3: J02: missing required key" [emptyvalue]=":17: u: empty value"
+ [trailing]=":6: r_v: unexpected text 'x'" [nan]=":7: J01: 'nan' is not a number" [inf]=":7: J01: 'inf' is not a number"
+ [neginf]=":7: J01: '-inf' is not a finite number" [hugeexp]=":7: J01: '1e999' is not a finite number"
+ [underflow]=":7: J01: '1e-400' is not a finite number" [nounit]=":11: alpha0: missing unit"
+ [wrongunit]=":11: alpha0: unknown unit 'grad'" [unitnotangle]=":17: u: unexpected text 'rad'"
+ [eps0]=":4: epsilon: value 0 out of range" [epsneg]=":4: epsilon: value -0.02 out of range" [epsbig]=":4: epsilon: value 2 out of range"
+ [len0]=":5: length_ratio: value 0 out of range" [rvneg]=":6: r_v: value -60 out of range" [rv0]=":6: r_v: value 0 out of range"
+ [dt0]=":13: delta_theta: value 0 out of range" [dtneg]=":13: delta_theta: value -0.1745 out of range"
+ [dtbig]=":13: delta_theta: value 6.9813 out of range" [dabig]=":12: delta_alpha: value 6.9813 out of range"
+ [J0zero]=":7: J01: value 0 out of range" [J3neg]=":9: J03: value -0.6 out of range" [psibig]=":15: psi: value 2 out of range"
+ [ubig]=":17: u: value 5 out of range" [hex]=":6: r_v: '0x3c': hexadecimal numbers are not accepted" [twodots]=":7: J01: unexpected text '.2'"
+ [comma]=":8: J02: unexpected text ',5'" [unitonly]=":11: alpha0: 'deg' is not a number" [signonly]=":7: J01: '+' is not a number"
+ [dupsec]=":15: initial: duplicate section" [unclosed]=":10: syntax error: section header" [emptykey]=":7: syntax error: empty key"
+ [titlewrong]=":8: title: unknown key in [spacecraft]" [outside]=":1: junk: key outside any section"
+ [control]=":7: control character 0x01" [binary]=": binary file" [empty]=":1: epsilon: missing required key"
+ [huge]=": file too large" [longline]=":2: line longer than" [dir]=": is a directory"
+)
+# each command, with what it needs besides the case file
+cmds=("integrate" "solve" "analytic" "compare" "trace" "check @ paper/case1.printed" "sweep @ --vary r_v=60:61:2")
+run_one() {  # label want-substring command-args...
+    local label=$1 w=$2; shift 2
+    rm -f "$T/out"
+    "$S" "$@" -o "$T/out" >"$T/so" 2>"$T/se" </dev/null; local rc=$?
+    if [ $rc -ne 0 ] && [ ! -s "$T/so" ] && [ ! -e "$T/out" ] && [ "$(wc -l <"$T/se")" = 1 ] \
+       && grep -qF -- "slewvop: $w" "$T/se" && ! ls "$T" | grep -q '^out\.tmp'; then
+        ok "$label" "issue 6 error contract"
+    else
+        bad "$label" "issue 6 error contract" "rc=$rc stdout=$(wc -c <"$T/so")B out=$([ -e "$T/out" ] && echo yes || echo no) stderr='$(head -3 "$T/se")' want 'slewvop: $w'"
+    fi
+}
+for name in $(printf '%s\n' "${!want[@]}" | sort); do
+    f="$T/$name.ini"
+    for c in "${cmds[@]}"; do
+        read -r -a parts <<< "${c/@/$f}"
+        [ "${parts[1]:-}" = "" ] && parts+=("$f")
+        run_one "$name: ${parts[0]}" "$f${want[$name]}" "${parts[@]}"
+    done
+done
+run_one "missing file: solve" "$T/nope.ini: cannot open" solve "$T/nope.ini"
+# bad flags, for every command
+for c in integrate solve analytic compare trace; do
+    run_one "$c: unknown option" "$c: unknown option '--frobnicate'" $c "$G" --frobnicate
+    run_one "$c: extra argument" "$c: unexpected argument 'extra'" $c "$G" extra
+    run_one "$c: --radians bad" "$c: --radians: 'grads' is not paper or exact" $c "$G" --radians grads
+done
+for c in integrate analytic compare; do
+    run_one "$c: --points 0" "$c: --points: '0' is not an integer" $c "$G" --points 0
+    run_one "$c: --points x" "$c: --points: 'x' is not an integer" $c "$G" --points x
+    run_one "$c: --to not a number" "$c: --to: 'soon' is not slew" $c "$G" --to soon
+    run_one "$c: --to negative" "$c: --to: '-1' is not slew" $c "$G" --to -1
+done
+for c in integrate compare; do
+    run_one "$c: --tol -1" "$c: --tol: '-1' is not a number" $c "$G" --tol -1
+    run_one "$c: --tol 1e-300" "$c: --tol: '1e-300' is not a number" $c "$G" --tol 1e-300
+    run_one "$c: --stepper euler" "$c: --stepper: unknown stepper 'euler'" $c "$G" --stepper euler
+done
+run_one "sweep: no --vary" "sweep: --vary KEY=FROM:TO:N is required" sweep "$G"
+run_one "sweep: bad --vary" "--vary: 'r_v' is not KEY=FROM:TO:N" sweep "$G" --vary r_v
+run_one "sweep: unknown key" "--vary: unknown key 'speed'" sweep "$G" --vary speed=1:2:3
+run_one "sweep: angle without unit" "--vary: 'delta_theta=5:10:3': an angle needs the unit deg or rad" sweep "$G" --vary delta_theta=5:10:3
+run_one "sweep: N = 0" "--vary: 'r_v=60:70:0': N must be an integer" sweep "$G" --vary r_v=60:70:0
+run_one "sweep: -j 0" "sweep: -j: '0' is not an integer" sweep "$G" --vary r_v=60:70:2 -j 0
+run_one "check: missing printed argument" "check: missing argument" check "$G"
+run_one "integrator failure (step budget)" "$G: integrator failed at theta = " integrate "$G" --max-steps 10 --points 2 --to orbit
+# degenerate physics: see tests/test_degenerate.c (a resonance found with a GSL
+# root finder, singular matrices) and the case file it writes
+if [ -f build/degenerate/resonance.ini ]; then
+    for c in solve analytic compare trace; do
+        run_one "resonance: $c" "build/degenerate/resonance.ini: Delta_i: resonance: Delta_9 = " $c build/degenerate/resonance.ini
+    done
+fi
+exit 0

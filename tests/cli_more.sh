@@ -1,0 +1,58 @@
+#!/bin/bash
+# cli_more.sh SLEWVOP -- compare, trace, sweep, warnings and determinism.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+ok()  { echo "PASS $1 [$2]"; }
+bad() { echo "FAIL $1: $3 [$2]"; }
+PY=$(command -v python3 || echo /usr/bin/python3)
+# compare --format json: the keys of issue 5, and the bound of the test suite
+"$S" compare cases/case1.ini --format json > "$T/c.json" 2>/dev/null
+if "$PY" - "$T/c.json" <<'PYEOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = ["max", "rms", "max_during", "max_after", "amplitude", "relative"]
+for part in (d, d["linear"]):
+    for q in ("psi", "u"):
+        assert all(k in part[q] for k in keys), (q, part[q].keys())
+assert d["psi"]["max_during"] < 1.5e-3 and d["u"]["max_during"] < 1.5e-3
+assert d["psi"]["max"] >= d["psi"]["max_during"] and d["psi"]["max"] >= d["psi"]["max_after"]
+PYEOF
+then ok "compare --format json: keys psi/u/linear x max rms max_during max_after amplitude relative; during-slew error < 1.5e-3" "issue 5 interface"
+else bad "compare json" "issue 5 interface" "python check failed"; fi
+"$S" compare cases/case1.ini | grep -q '^psi (51-52) ' && ok "compare text table" "issue 5" || bad "compare text" "issue 5" "no psi row"
+n=$("$S" compare cases/case1.ini --format tsv --points 11 | grep -vc '^#')
+[ "$n" = 11 ] && ok "compare --format tsv: 11 rows" "issue 5" || bad "compare tsv" "issue 5" "$n rows"
+# trace: each step headed by its equation numbers, each with a check
+tr=$("$S" trace cases/case1.ini 2>/dev/null)
+for eq in "(17)-(19)" "(22)" "(23)-(27)" "(28)-(31)" "(41)-(43), (48)" "(44)-(45)" "(46)-(50)" "(51)" "(17), (20), (35)-(37), (52)-(53)"; do
+    echo "$tr" | grep '^Step ' | grep -qF -- "  $eq  " && ok "trace has the step $eq" "issue 5 trace" || bad "trace step $eq" "issue 5 trace" "missing"
+done
+nchk=$(echo "$tr" | grep -c '^  check: ')
+[ "$nchk" -ge 10 ] && ok "trace has $nchk one-line checks" "issue 5 trace" || bad "trace checks" "issue 5 trace" "$nchk"
+"$S" trace cases/case1.ini --format tex | grep -q '\\paragraph{Step 1' && ok "trace --format tex" "report section 3" || bad "trace tex" "report" "no paragraph"
+# warnings: Case 8 is near resonance (and warned on stderr, exit 0); Case 1 is not
+"$S" solve cases/case8.ini >/dev/null 2>"$T/w"; rc=$?
+[ $rc = 0 ] && grep -q "slewvop: warning: cases/case8.ini: near resonance: omega_9 = 65.97" "$T/w" && ok "case 8 near-resonance warning" "paper-notes, issue 5" || bad "case8 warning" "issue 5" "rc=$rc $(cat "$T/w")"
+"$S" solve cases/case1.ini >/dev/null 2>"$T/w"; [ ! -s "$T/w" ] && ok "case 1: no warning" "issue 5" || bad "case1 warning" "issue 5" "$(cat "$T/w")"
+sed 's/^delta_theta = 10 deg$/delta_theta = 60 deg/' cases/case1.ini > "$T/long.ini"
+"$S" solve "$T/long.ini" >/dev/null 2>"$T/w"; grep -q "long slew: Delta theta/2pi = 0.1667" "$T/w" && ok "long-slew warning" "issue 5" || bad "long slew warning" "issue 5" "$(cat "$T/w")"
+# sweep: header, grid order, -j independence
+"$S" sweep cases/case1.ini --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4 -j 1 > "$T/s1"
+"$S" sweep cases/case1.ini --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4 -j 2 > "$T/s2"
+[ "$(head -1 "$T/s1")" = "# delta_theta[deg] r_v psi_max psi_rel u_max u_rel status" ] && ok "sweep header" "issue 5 interface" || bad "sweep header" "issue 5" "$(head -1 "$T/s1")"
+[ "$(grep -vc '^#' "$T/s1")" = 16 ] && ok "sweep 4 x 4 = 16 rows" "issue 5" || bad "sweep rows" "issue 5" "$(grep -vc '^#' "$T/s1")"
+cmp -s "$T/s1" "$T/s2" && ok "sweep -j 1 and -j 2 give the same bytes" "issue 5 determinism" || bad "sweep -j" "issue 5" "differ"
+row=$(sed -n 14p "$T/s1")
+case "$row" in "10	60	"*) ok "sweep: the first --vary varies slowest (row 13 is delta_theta = 10, r_v = 60)" "issue 5";; *) bad "sweep order" "issue 5" "$row";; esac
+# the sweep's point at Case 1 equals compare of Case 1 (401 points)
+p=$(echo "$row" | cut -f3); q=$("$S" compare cases/case1.ini --points 401 --format json | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["psi"]["max"])')
+"$PY" -c "import sys; a,b=float('$p'),float('$q'); sys.exit(0 if abs(a-b) <= 1e-6*b else 1)" && ok "sweep point = compare of the same case ($p)" "issue 5 consistency" || bad "sweep vs compare" "issue 5" "$p vs $q"
+"$S" sweep --help | grep -q "usage: slewvop sweep" && ok "sweep --help" "brief" || bad "sweep --help" "brief" "none"
+# determinism: every command twice gives the same bytes
+for c in "integrate cases/case4.ini --points 101" "solve cases/case4.ini" "solve cases/case4.ini --format json" \
+         "solve cases/case4.ini --format tex" "analytic cases/case4.ini --points 101" "compare cases/case4.ini --format json" \
+         "trace cases/case4.ini" "check cases/case4.ini paper/case4.printed"; do
+    "$S" $c > "$T/a" 2>&1; "$S" $c > "$T/b" 2>&1
+    cmp -s "$T/a" "$T/b" && ok "same bytes twice: $c" "issue 6 determinism" || bad "determinism: $c" "issue 6" "differ"
+done
+exit 0

@@ -1,0 +1,102 @@
+/* test_degenerate -- degenerate physics is detected and reported with the
+ * quantity and its value, never printed as NaN or inf: singular matrices,
+ * a negative discriminant, a non-oscillatory pitch mode, and an exact
+ * resonance Delta_9 = 0 located with a GSL root finder (it also writes
+ * build/degenerate/resonance.ini for the CLI test). */
+#include "butenin.h"
+#include "caseini.h"
+#include "check.h"
+#include "printer.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+
+static sv_case C8;
+
+static double delta9(double rv, void *p)
+{
+    (void)p;
+    sv_case c = C8;
+    c.r_v = rv;
+    sv_consts k;
+    sv_consts_init(&c, &k);
+    static sv_solution s;
+    sv_error e;
+    /* the Delta_9 of (44)-(45) as a function of r_v: solve fails exactly at
+       the root, so evaluate the determinant from the pieces */
+    if (sv_solve(&c, NULL, &s, &e) == 0)
+        return s.d.f[6].Delta;
+    return 0.0;
+}
+
+int main(void)
+{
+    sv_error e;
+    sv_linear L;
+    /* singular mass matrix */
+    L = (sv_linear){0};
+    L.C11 = 1; L.C12 = 2; L.C21 = 1; L.C22 = 2; L.C13 = 1; L.C24 = 1;
+    int rc = sv_linear_modes(&L, &e);
+    check_true("singular mass matrix detected", rc != 0 && strstr(e.msg, "C11C22-C12C21: mass matrix determinant vanishes (0)"),
+               "(41)-(42) need C11C22 - C12C21 != 0", e.msg);
+    /* negative discriminant: strong gyroscopic-free coupling of equal stiffness */
+    L = (sv_linear){0};
+    L.C11 = 1; L.C22 = 1; L.C12 = 0; L.C21 = 0; L.C13 = 1; L.C24 = 1; L.C14 = 1; L.C23 = -1;
+    rc = sv_linear_modes(&L, &e);
+    check_true("negative discriminant detected", rc != 0 && strstr(e.msg, "discriminant: of (41)-(42) is not positive (-4)"),
+               "(41)-(42)", e.msg);
+    /* non-oscillatory pitch mode */
+    L = (sv_linear){0};
+    L.C11 = 1; L.C22 = 1; L.C13 = -1; L.C24 = 100;
+    rc = sv_linear_modes(&L, &e);
+    check_true("omega_p^2 <= 0 detected", rc != 0 && strstr(e.msg, "omega_p^2: is -1 <= 0"), "(41)", e.msg);
+
+    /* an exact resonance: r_v with Delta_9 = 0 near Case 8 (omega_9 ~ omega_v) */
+    if (sv_case_read("cases/case8.ini", SV_RAD_PAPER, &C8, &e)) {
+        printf("FAIL setup: %s [setup]\n", e.msg);
+        return 1;
+    }
+    gsl_function F = {delta9, NULL};
+    gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    double lo = 59.0, hi = 61.5;
+    check_true("Delta_9 changes sign on [59, 61.5]", delta9(lo, NULL) * delta9(hi, NULL) < 0, "bracket", "sign change");
+    gsl_root_fsolver_set(rs, &F, lo, hi);
+    int status = GSL_CONTINUE;
+    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
+        gsl_root_fsolver_iterate(rs);
+        status = gsl_root_test_interval(gsl_root_fsolver_x_lower(rs), gsl_root_fsolver_x_upper(rs), 0, 1e-15);
+    }
+    double rv = gsl_root_fsolver_root(rs);
+    gsl_root_fsolver_free(rs);
+    char msg[200];
+    snprintf(msg, sizeof msg, "root r_v = %.17g", rv);
+    check_true("GSL brent finds the resonant stiffness", status == GSL_SUCCESS, "gsl_root_fsolver_brent", msg);
+    sv_case c = C8;
+    c.r_v = rv;
+    static sv_solution s;
+    rc = sv_solve(&c, NULL, &s, &e);
+    check_true("solve at the resonance fails naming Delta_9", rc != 0 && strstr(e.msg, "Delta_i: resonance: Delta_9 = "),
+               "(44)-(45) at omega_9 = natural frequency", rc ? e.msg : "solve succeeded");
+    /* near (not at) the resonance: finite, and warned about */
+    c.r_v = rv * (1 + 1e-6);
+    rc = sv_solve(&c, NULL, &s, &e);
+    check_true("near the resonance every coefficient is finite", rc == 0 && sv_solution_check_finite(&s, &e) == 0,
+               "no NaN/inf printed", rc ? e.msg : "finite");
+    /* the case file for the CLI test */
+    mkdir("build", 0755);
+    mkdir("build/degenerate", 0755);
+    FILE *f = fopen("build/degenerate/resonance.ini", "w");
+    FILE *in = fopen("cases/case8.ini", "r");
+    char line[512];
+    while (f && in && fgets(line, sizeof line, in)) {
+        if (strncmp(line, "r_v = ", 6) == 0)
+            fprintf(f, "r_v = %.17g ; Delta_9 = 0 (test_degenerate)\n", rv);
+        else
+            fputs(line, f);
+    }
+    if (in) fclose(in);
+    if (f) fclose(f);
+    check_true("wrote build/degenerate/resonance.ini", f != NULL, "setup for tests/cli_badinput.sh", "written");
+    return check_done("test_degenerate");
+}
