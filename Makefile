@@ -16,7 +16,7 @@ LIBOBJ_SAN  := $(LIBSRC:src/%.c=$(BUILD)/asan/obj/%.o)
 TESTS       := $(TESTSRC:tests/%.c=$(BUILD)/tests/%)
 TESTS_SAN   := $(TESTSRC:tests/%.c=$(BUILD)/asan/tests/%)
 
-.PHONY: all deps deps-report test bench report clean
+.PHONY: all deps deps-report deps-fuzz test bench report clean fuzz memcheck
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -26,6 +26,8 @@ deps:
 	@scripts/deps build
 deps-report:
 	@scripts/deps report
+deps-fuzz:
+	@scripts/deps fuzz
 
 $(BUILD)/obj/%.o: src/%.c $(wildcard src/*.h) | deps
 	@mkdir -p $(dir $@)
@@ -39,10 +41,10 @@ $(BUILD)/slewvop: $(BUILD)/obj/main.o $(LIBOBJ)
 $(BUILD)/asan/slewvop: $(BUILD)/asan/obj/main.o $(LIBOBJ_SAN)
 	$(CC) $(SAN) $^ $(GSL_LIBS) -lm -pthread -o $@
 
-$(BUILD)/tests/%: tests/%.c tests/check.h $(LIBOBJ)
+$(BUILD)/tests/%: tests/%.c tests/check.h tests/fuzz/targets.c $(LIBOBJ)
 	@mkdir -p $(dir $@)
 	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -pthread -o $@
-$(BUILD)/asan/tests/%: tests/%.c tests/check.h $(LIBOBJ_SAN)
+$(BUILD)/asan/tests/%: tests/%.c tests/check.h tests/fuzz/targets.c $(LIBOBJ_SAN)
 	@mkdir -p $(dir $@)
 	$(CC) $(WARN) -O1 -g $(SAN) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ_SAN) $(GSL_LIBS) -lm -pthread -o $@
 
@@ -165,6 +167,36 @@ report.pdf: report.tex $(FRAGS) $(FIGS) | deps-report
 	  $(TEXENV) latexmk -g -pdf -interaction=nonstopmode -halt-on-error -outdir=$(R)/latex report.tex >> $(R)/latexmk.log 2>&1 \
 	  || { tail -40 $(R)/latexmk.log; exit 1; }; done
 	cp $(R)/latex/report.pdf $@
+
+# ---------------------------------------------------------------- fuzzing
+# make fuzz [FUZZ_SECONDS=60]: libFuzzer (Debian's clang) on the case reader and
+# the printed parser, from the seed corpora; crashes land in tests/fuzz/crashes/
+# (keep them: make test replays them under the sanitizers).
+FUZZ_SECONDS ?= 60
+FUZZFLAGS := -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+$(BUILD)/fuzz/fuzz_%: tests/fuzz/lf_%.c tests/fuzz/targets.c $(LIBSRC) | deps-fuzz
+	@mkdir -p $(dir $@)
+	clang -std=c11 $(FUZZFLAGS) -Isrc $(GSL_CFLAGS) $< tests/fuzz/targets.c $(LIBSRC) $(GSL_LIBS) -lm -pthread -o $@
+fuzz: $(BUILD)/fuzz/fuzz_case $(BUILD)/fuzz/fuzz_printed
+	@for t in case printed; do \
+	  mkdir -p $(BUILD)/fuzz/corpus_$$t && cp -n tests/fuzz/$$t/* $(BUILD)/fuzz/corpus_$$t/ 2>/dev/null; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  $(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -dict=tests/fuzz/$$t.dict -max_len=4096 \
+	    -artifact_prefix=tests/fuzz/crashes/$$t- $(BUILD)/fuzz/corpus_$$t 2>&1 | tail -3 || exit 1; \
+	done
+
+# make memcheck: one run of each command under valgrind, failing on any error
+memcheck: $(BUILD)/slewvop
+	@command -v valgrind >/dev/null || { echo "memcheck: valgrind is not installed (Debian: apt-get install valgrind)"; exit 1; }
+	@set -e; V="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite"; \
+	for c in "integrate cases/case1.ini --points 51" "solve cases/case1.ini" "solve cases/case8.ini --format json" \
+	         "solve cases/case2.ini --format tex" "analytic cases/case3.ini --points 51" \
+	         "check cases/case1.ini paper/case1.printed" "compare cases/case4.ini --points 201" "trace cases/case1.ini" \
+	         "sweep cases/case1.ini --vary r_v=60:70:2 -j 2" "integrate cases/nope.ini"; do \
+	  rc=0; $$V $(SV) $$c > /dev/null 2>$(BUILD)/memcheck.err || rc=$$?; \
+	  if [ $$rc = 99 ]; then cat $(BUILD)/memcheck.err; echo "memcheck: FAIL $$c"; exit 1; fi; \
+	  echo "memcheck: clean: slewvop $$c (exit $$rc)"; \
+	done
 
 clean:
 	rm -rf $(BUILD) report.pdf

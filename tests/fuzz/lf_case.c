@@ -1,0 +1,5 @@
+/* libFuzzer entry for the case reader (make fuzz). */
+#include <stddef.h>
+#include <stdint.h>
+int sv_fuzz_case(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { return sv_fuzz_case(data, size); }
