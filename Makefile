@@ -76,7 +76,7 @@ FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $
           $(R)/fig/workprec.tex
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
-          $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex
+          $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/derivsummary.tex
 
 report: report.pdf
 
@@ -92,6 +92,12 @@ $(R)/data/compare%.json: cases/case%.ini $(SV)
 $(R)/data/check%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) check $< paper/case$*.printed --radians paper -o $@
+$(R)/data/derivcheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --radians paper --start derivative -o $@ || true
+$(R)/tex/derivsummary.tex: $(PCASES:%=$(R)/data/derivcheck%.tsv) scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py checksummary $(PCASES:%=$(R)/data/derivcheck%.tsv) > $@.tmp && mv $@.tmp $@
 $(R)/data/exactcheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) check $< paper/case$*.printed --radians exact -o $@ || true

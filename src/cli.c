@@ -39,6 +39,7 @@ typedef struct {
     long jobs;
     int stats;
     long max_steps;
+    sv_state_reading start;
 } opts;
 
 static int die(const char *fmt, const char *a, const char *b)
@@ -114,6 +115,12 @@ static const char *help_solve =
     "  --format json   every coefficient (keys: inputs, during, after)\n"
     "  --format tex    coefficient tables and closed forms as LaTeX fragments\n"
     "  --radians       as for integrate (default paper)\n"
+    "  --start velocity|derivative\n"
+    "                  how the after-slew free amplitudes are read off (51) at\n"
+    "                  theta = Delta theta: Butenin's velocity form (default;\n"
+    "                  amplitudes and phases frozen, linear omega) or the full\n"
+    "                  theta-derivative of (51).  Also for analytic, check,\n"
+    "                  compare, trace.\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
 static const char *help_analytic =
@@ -277,6 +284,10 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 o->jobs = j;
             } else if (strcmp(name, "--ledger") == 0) {
                 o->ledger = val;
+            } else if (strcmp(name, "--start") == 0) {
+                if (strcmp(val, "velocity") == 0) o->start = SV_STATE_VELOCITY;
+                else if (strcmp(val, "derivative") == 0) o->start = SV_STATE_DERIVATIVE;
+                else return die("%s: --start: '%s' is not velocity or derivative", o->cmd, val);
             } else if (strcmp(name, "--max-steps") == 0) {
                 long n;
                 if (parse_long(val, &n) || n < 1 || n > 1000000000)
@@ -387,7 +398,7 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     sv_error e;
     if (sv_case_read(o->pos[0], o->rad, c, &e))
         return fail(&e);
-    sv_solve_opts so = {SV_STATE_VELOCITY};
+    sv_solve_opts so = {o->start};
     if (sv_solve(c, &so, s, &e) || sv_solution_check_finite(s, &e)) {
         fprintf(stderr, "slewvop: %s: %s\n", o->pos[0], e.msg);
         return 1;
@@ -397,7 +408,7 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
 
 static int cmd_solve(int argc, char **argv)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"--ascii", 0}, {"-o", 1}, {NULL, 0}};
+    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"--ascii", 0}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 1, help_solve, &o);
     if (r)
@@ -428,7 +439,7 @@ static int cmd_solve(int argc, char **argv)
 static int cmd_analytic(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--linear", 0},
-                                   {"-o", 1}, {NULL, 0}};
+                                   {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 1, help_analytic, &o);
     if (r)
@@ -464,7 +475,7 @@ static int cmd_analytic(int argc, char **argv)
 
 static int cmd_check(int argc, char **argv)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--ledger", 1}, {"-o", 1}, {NULL, 0}};
+    static const optspec spec[] = {{"--radians", 1}, {"--ledger", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 2, help_check, &o);
     if (r)
@@ -540,7 +551,7 @@ static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
 static int cmd_compare(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
-                                   {"--stepper", 1}, {"--format", 1}, {"-o", 1}, {NULL, 0}};
+                                   {"--stepper", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 1, help_compare, &o);
     if (r)
@@ -604,7 +615,7 @@ static int cmd_compare(int argc, char **argv)
 
 static int cmd_trace(int argc, char **argv)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"-o", 1}, {NULL, 0}};
+    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
     int r = parse_opts(argc, argv, spec, 1, help_trace, &o);
     if (r)

@@ -96,6 +96,22 @@ for name in $(printf '%s\n' "${!want[@]}" | sort); do
     done
 done
 run_one "missing file: solve" "$T/nope.ini: cannot open" solve "$T/nope.ini"
+# not readable: root reads anything, so test as user nobody where setpriv exists
+if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null && ! setpriv --reuid=65534 --regid=65534 --clear-groups "$S" --help >/dev/null 2>&1; then
+    echo "NOTE: user nobody cannot run $S here (folder permissions): the unreadable-file test is skipped"
+elif [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
+    cp "$G" "$T/noread.ini"; chmod 000 "$T/noread.ini"; chmod 755 "$T"
+    out=$(setpriv --reuid=65534 --regid=65534 --clear-groups "$S" solve "$T/noread.ini" 2>&1 >/dev/null); rc=$?
+    [ $rc -ne 0 ] && [ "$out" = "slewvop: $T/noread.ini: cannot open: Permission denied" ] && ok "unreadable file (as nobody)" "issue 6 error contract" \
+        || bad "unreadable file" "issue 6 error contract" "rc=$rc '$out'"
+elif [ "$(id -u)" != 0 ]; then
+    cp "$G" "$T/noread.ini"; chmod 000 "$T/noread.ini"
+    run_one "unreadable file" "$T/noread.ini: cannot open: Permission denied" solve "$T/noread.ini"
+fi
+# -o into a folder that does not exist: an error, nothing on stdout
+"$S" solve "$G" -o "$T/no/such/dir/out" >"$T/so" 2>"$T/se"; rc=$?
+[ $rc -ne 0 ] && [ ! -s "$T/so" ] && grep -qF "slewvop: $T/no/such/dir/out: cannot create a temporary file beside it" "$T/se" \
+    && ok "-o into a missing folder" "issue 6 error contract" || bad "-o missing folder" "issue 6" "rc=$rc $(cat "$T/se")"
 # bad flags, for every command
 for c in integrate solve analytic compare trace; do
     run_one "$c: unknown option" "$c: unknown option '--frobnicate'" $c "$G" --frobnicate
