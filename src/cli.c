@@ -335,6 +335,38 @@ static double *grid(double end, long n)
     return t;
 }
 
+/* Parse the options of a command; returns 1 when the command must return at
+ * once with *code (help printed, or an error). */
+static int begin(int argc, char **argv, const optspec *spec, int npos, const char *help, opts *o, int *code)
+{
+    int r = parse_opts(argc, argv, spec, npos, help, o);
+    *code = r == 2 ? 0 : 1;
+    return r != 0;
+}
+
+/* Write the finished output (stdout or -o FILE, atomically) and free it. */
+static int finish(const opts *o, sv_buf *b)
+{
+    sv_error e;
+    int rc = sv_buf_commit(b, o->out, &e) ? fail(&e) : 0;
+    sv_buf_free(b);
+    return rc;
+}
+
+/* The theta grid of --to/--points and room for the states; on failure
+ * prints the message and returns 1. */
+static int alloc_grid(const opts *o, double end, double **t, double (**y)[4])
+{
+    *t = grid(end, o->points);
+    *y = malloc((size_t)o->points * sizeof **y);
+    if (!*t || !*y) {
+        free(*t);
+        free(*y);
+        return die("%s: out of memory for %s points", o->cmd, "--points");
+    }
+    return 0;
+}
+
 /* ---- integrate ---- */
 
 static int cmd_integrate(int argc, char **argv)
@@ -342,9 +374,9 @@ static int cmd_integrate(int argc, char **argv)
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
                                    {"--stepper", 1}, {"-o", 1}, {"--stats", 0}, {"--max-steps", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_integrate, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
+    int code;
+    if (begin(argc, argv, spec, 1, help_integrate, &o, &code))
+        return code;
     sv_case c;
     sv_error e;
     if (sv_case_read(o.pos[0], o.rad, &c, &e))
@@ -352,13 +384,10 @@ static int cmd_integrate(int argc, char **argv)
     double end;
     if (resolve_end(&o, &c, &end))
         return 1;
-    double *t = grid(end, o.points);
-    double (*y)[4] = malloc((size_t)o.points * sizeof *y);
-    if (!t || !y) {
-        free(t);
-        free(y);
-        return die("%s: out of memory for %s points", o.cmd, "--points");
-    }
+    double *t;
+    double (*y)[4];
+    if (alloc_grid(&o, end, &t, &y))
+        return 1;
     sv_integ_opts io = {o.stepper, o.tol, (unsigned long)o.max_steps};
     sv_integ_stats st;
     int rc = 0;
@@ -406,13 +435,28 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     return 0;
 }
 
+/* begin(), then read and solve the case (printing any validity warning when
+ * warn is set). */
+static int begin_solved(int argc, char **argv, const optspec *spec, int npos, const char *help, opts *o,
+                        sv_case *c, sv_solution *s, int warn, int *code)
+{
+    if (begin(argc, argv, spec, npos, help, o, code))
+        return 1;
+    *code = 1;
+    if (load_and_solve(o, c, s))
+        return 1;
+    if (warn)
+        print_warnings(o->pos[0], s);
+    return 0;
+}
+
 static int cmd_solve(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"--ascii", 0}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_solve, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
+    int code;
+    if (begin(argc, argv, spec, 1, help_solve, &o, &code))
+        return code;
     if (!o.format)
         o.format = "paper";
     if (strcmp(o.format, "paper") && strcmp(o.format, "json") && strcmp(o.format, "tex"))
@@ -430,10 +474,7 @@ static int cmd_solve(int argc, char **argv)
         sv_print_tex(&b, &s, o.rad);
     else
         sv_print_paper(&b, &s, o.rad, o.ascii);
-    sv_error e;
-    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
-    sv_buf_free(&b);
-    return rc;
+    return finish(&o, &b);
 }
 
 static int cmd_analytic(int argc, char **argv)
@@ -441,34 +482,26 @@ static int cmd_analytic(int argc, char **argv)
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--linear", 0},
                                    {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_analytic, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
     sv_case c;
     static sv_solution s;
-    if (load_and_solve(&o, &c, &s))
-        return 1;
+    int code;
+    if (begin_solved(argc, argv, spec, 1, help_analytic, &o, &c, &s, 0, &code))
+        return code;
     double end;
     if (resolve_end(&o, &c, &end))
         return 1;
-    double *t = grid(end, o.points);
-    double (*y)[4] = malloc((size_t)o.points * sizeof *y);
-    if (!t || !y) {
-        free(t);
-        free(y);
-        return die("%s: out of memory for %s points", o.cmd, "--points");
-    }
+    double *t;
+    double (*y)[4];
+    if (alloc_grid(&o, end, &t, &y))
+        return 1;
     for (long j = 0; j < o.points; j++)
         (o.linear ? sv_linear_form : sv_closed_form)(&s, t[j], y[j]);
     sv_buf b;
     sv_buf_init(&b);
     sv_buf_state_table(&b, t, y, (size_t)o.points);
-    sv_error e;
-    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
-    sv_buf_free(&b);
     free(t);
     free(y);
-    return rc;
+    return finish(&o, &b);
 }
 
 /* ---- check ---- */
@@ -477,13 +510,11 @@ static int cmd_check(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--ledger", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 2, help_check, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
     sv_case c;
     static sv_solution s;
-    if (load_and_solve(&o, &c, &s))
-        return 1;
+    int code;
+    if (begin_solved(argc, argv, spec, 2, help_check, &o, &c, &s, 0, &code))
+        return code;
     static sv_printed p;
     static sv_ledger L;
     sv_error e;
@@ -553,9 +584,9 @@ static int cmd_compare(int argc, char **argv)
     static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
                                    {"--stepper", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_compare, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
+    int code;
+    if (begin(argc, argv, spec, 1, help_compare, &o, &code))
+        return code;
     if (!o.format)
         o.format = "text";
     if (strcmp(o.format, "text") && strcmp(o.format, "json") && strcmp(o.format, "tsv"))
@@ -608,18 +639,16 @@ static int cmd_compare(int argc, char **argv)
         tstats(&b, "psi (40)", &cmp.lin_psi);
         tstats(&b, "u (40)", &cmp.lin_u);
     }
-    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
-    sv_buf_free(&b);
-    return rc;
+    return finish(&o, &b);
 }
 
 static int cmd_trace(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_trace, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
+    int code;
+    if (begin(argc, argv, spec, 1, help_trace, &o, &code))
+        return code;
     if (!o.format)
         o.format = "text";
     if (strcmp(o.format, "text") && strcmp(o.format, "tex"))
@@ -649,9 +678,9 @@ static int cmd_sweep(int argc, char **argv)
 {
     static const optspec spec[] = {{"--radians", 1}, {"--vary", 1}, {"-j", 1}, {"-o", 1}, {NULL, 0}};
     opts o;
-    int r = parse_opts(argc, argv, spec, 1, help_sweep, &o);
-    if (r)
-        return r == 2 ? 0 : 1;
+    int code;
+    if (begin(argc, argv, spec, 1, help_sweep, &o, &code))
+        return code;
     if (o.nvary == 0)
         return die("%s: --vary KEY=FROM:TO:N is required%s", o.cmd, "");
     sv_vary v[2];

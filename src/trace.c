@@ -48,6 +48,17 @@ static void check(tr *t, const char *what, double v)
         sv_buf_printf(t->b, "  check: %s: %.3g\n", what, v);
 }
 
+/* the closed forms psi, u of (51) (after = 0) or (52) (after = 1) */
+static void forms(tr *t, const sv_solution *s, int after)
+{
+    sv_style st = t->tex ? SV_STYLE_TEX : SV_STYLE_UNICODE;
+    sv_buf_puts(t->b, t->tex ? "\\begin{align*}\n  &" : "  ");
+    sv_print_expression(t->b, s, after, 0, st);
+    sv_buf_puts(t->b, t->tex ? "\\\\\n  &" : "\n  ");
+    sv_print_expression(t->b, s, after, 1, st);
+    sv_buf_puts(t->b, t->tex ? "\n\\end{align*}\n" : "\n");
+}
+
 static double detKM(const sv_linear *L, double w)
 {
     double w2 = w * w;
@@ -196,19 +207,7 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
 
     head(&t, "(51)", "closed form during the slew", "The free modes with linearly varying amplitudes and shifted frequencies, plus the forced terms.",
          "The free modes with linearly varying amplitudes and shifted frequencies, plus the forced terms ($\\psi$ total pitch).");
-    if (tex) {
-        sv_buf_puts(b, "\\begin{align*}\n  &");
-        sv_print_expression(b, s, 0, 0, SV_STYLE_TEX);
-        sv_buf_puts(b, "\\\\\n  &");
-        sv_print_expression(b, s, 0, 1, SV_STYLE_TEX);
-        sv_buf_puts(b, "\n\\end{align*}\n");
-    } else {
-        sv_buf_puts(b, "  ");
-        sv_print_expression(b, s, 0, 0, SV_STYLE_UNICODE);
-        sv_buf_puts(b, "\n  ");
-        sv_print_expression(b, s, 0, 1, SV_STYLE_UNICODE);
-        sv_buf_puts(b, "\n");
-    }
+    forms(&t, s, 0);
     sv_integ_opts io = {"rk8pd", 1e-10, 0};
     sv_comparison cmp;
     if (sv_compare(s, &io, c->dtheta, 401, 0, &cmp, err))
@@ -238,18 +237,6 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
         return -1;
     check(&t, tex ? "exact equilibrium of (14)-(15) minus $(\\psi_0^*+A_{13}^*, A_{23}^*)$, larger component" : "exact equilibrium of (14)-(15) minus (psi0* + A13*, A23*), larger component",
           fmax(fabs(pe - a->lin.psi0 - a->A13), fabs(ue - a->A23)));
-    if (tex) {
-        sv_buf_puts(b, "\\begin{align*}\n  &");
-        sv_print_expression(b, s, 1, 0, SV_STYLE_TEX);
-        sv_buf_puts(b, "\\\\\n  &");
-        sv_print_expression(b, s, 1, 1, SV_STYLE_TEX);
-        sv_buf_puts(b, "\n\\end{align*}\n");
-    } else {
-        sv_buf_puts(b, "  ");
-        sv_print_expression(b, s, 1, 0, SV_STYLE_UNICODE);
-        sv_buf_puts(b, "\n  ");
-        sv_print_expression(b, s, 1, 1, SV_STYLE_UNICODE);
-        sv_buf_puts(b, "\n");
-    }
+    forms(&t, s, 1);
     return 0;
 }
