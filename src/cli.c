@@ -15,10 +15,13 @@
 #include <errno.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
+#include <gsl/gsl_version.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+#define SV_VERSION "1.0.0"
 
 typedef struct {
     const char *cmd;
@@ -74,7 +77,7 @@ static const char *help_main =
     "  trace CASE.ini       the method step by step, for teaching\n"
     "  sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid\n"
     "\n"
-    "'slewvop COMMAND --help' describes each command.\n";
+    "'slewvop COMMAND --help' describes each command; --version the version.\n";
 
 static const char *help_integrate =
     "usage: slewvop integrate CASE.ini [--radians paper|exact]\n"
@@ -730,6 +733,8 @@ int sv_cli_main(int argc, char **argv)
         return fputs(help_main, stderr), 1;
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0)
         return fputs(help_main, stdout), 0;
+    if (strcmp(argv[1], "--version") == 0)
+        return printf("slewvop %s (GSL %s)\n", SV_VERSION, gsl_version), 0;
     for (const command *c = commands; c->name; c++)
         if (strcmp(c->name, argv[1]) == 0)
             return c->fn(argc, argv);

@@ -6,7 +6,9 @@
 #include "check.h"
 #include "integrator.h"
 #include "printed.h"
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_odeiv2.h>
 #include <stdlib.h>
 
 static sv_solution S1, S2, S3;
@@ -38,6 +40,69 @@ static double g47(double th, void *p)
     double t2 = L->omega_v * th + d->gamma_v0;
     double R = L->C21 + L->alpha_v * L->C22 + (stray ? L->alpha_v * L->C22 : 0);
     return (R * f - (L->C11 + L->alpha_v * L->C12) * g) * sin(t2) / (L->Delta * L->omega_v);
+}
+
+/* U1: (47) itself, not averaged, integrated over the slew with GSL: the
+ * amplitudes and phases as state, f and g on (40) with the current values */
+static sv_solution U1S, U1W;
+static int rhs47(double th, const double y[], double dy[], void *p)
+{
+    (void)p;
+    const sv_linear *L = &U1S.d.lin;
+    U1W = U1S;
+    U1W.d.A_p0 = y[0]; U1W.d.gamma_p0 = y[1]; U1W.d.A_v0 = y[2]; U1W.d.gamma_v0 = y[3];
+    double f, g;
+    sv_fg_during(&U1W, th, &f, &g);
+    double t1 = L->omega_p * th + y[1], t2 = L->omega_v * th + y[3];
+    double a = ((L->C22 + L->alpha_p * L->C21) * f - (L->C12 + L->alpha_p * L->C11) * g) / (L->Delta * L->omega_p);
+    double b = -((L->C21 + L->alpha_v * L->C22) * f - (L->C11 + L->alpha_v * L->C12) * g) / (L->Delta * L->omega_v);
+    dy[0] = a * cos(t1);
+    dy[1] = -a * sin(t1) / y[0];
+    dy[2] = b * cos(t2);
+    dy[3] = -b * sin(t2) / y[2];
+    return GSL_SUCCESS;
+}
+
+static void u1_case(int k, double printed_slope, double printed_freq)
+{
+    sv_case c;
+    sv_error e;
+    char p[64], name[200];
+    snprintf(p, sizeof p, "cases/case%d.ini", k);
+    sv_case_read(p, SV_RAD_PAPER, &c, &e);
+    sv_solve(&c, NULL, &U1S, &e);
+    double y[4] = {U1S.d.A_p0, U1S.d.gamma_p0, U1S.d.A_v0, U1S.d.gamma_v0}, t = 0;
+    gsl_odeiv2_system sys = {rhs47, NULL, 4, NULL};
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-12, 1e-12);
+    gsl_odeiv2_driver_apply(d, &t, c.dtheta, y);
+    gsl_odeiv2_driver_free(d);
+    double slope = (y[0] - U1S.d.A_p0) / c.dtheta;
+    /* and the numerics side with (50): the closed form with the printed rate
+       A'_p and frequency omega_p + gamma'_p fits the exact solution worse */
+    static sv_solution alt;
+    alt = U1S;
+    alt.d.dA_p = printed_slope;
+    alt.d.dgamma_p = printed_freq - U1S.d.lin.omega_p;
+    enum { NP = 401 };
+    static double th[NP], yn[NP][4];
+    for (int j = 0; j < NP; j++)
+        th[j] = c.dtheta * j / (NP - 1);
+    sv_integ_opts o = {"rk8pd", 1e-11, 0};
+    sv_integrate(&c, &o, th, NP, yn, NULL, &e);
+    double m_ours = 0, m_printed = 0;
+    for (int j = 0; j < NP; j++) {
+        double a[4], b[4];
+        sv_closed_form(&U1S, th[j], a);
+        sv_closed_form(&alt, th[j], b);
+        m_ours = fmax(m_ours, fabs(a[0] - yn[j][0]));
+        m_printed = fmax(m_printed, fabs(b[0] - yn[j][0]));
+    }
+    snprintf(name, sizeof name, "U1 case%d: max |psi error| during the slew, ours %.2e < with the printed rates %.2e", k,
+             m_ours, m_printed);
+    check_below(name, m_ours, m_printed, "numerical solution of (12)-(13)");
+    snprintf(name, sizeof name, "U1 case%d: (47) integrated gives A'_p = %.4f, the averaged (50) %.4f (printed %.4f)", k, slope,
+             U1S.d.dA_p, printed_slope);
+    check_rel(name, slope, U1S.d.dA_p, 0.05, "(47) vs (50): the stated method");
 }
 
 int main(void)
@@ -166,5 +231,12 @@ int main(void)
             check_true("U2 printed 66.0603 is not it", fabs(wv - 66.0603) > 0.04, "Case 1 printed", "printed frequency 0.094% high");
         }
     }
+    /* U1: the printed slopes are not what (47)/(50) give */
+    u1_case(1, 0.0297, 1.4669);
+    u1_case(2, 0.0037, 1.5397);
+    u1_case(3, 0.0606, 1.420);
+    u1_case(4, 0.0151, 1.687);
+    check_true("U1 printed Case 2 slope 0.0037 is far from (50)", fabs(S2.d.dA_p - 0.0037) > 0.5 * S2.d.dA_p, "Case 2 printed",
+               "more than 50% off");
     return check_done("test_errata");
 }
