@@ -139,8 +139,13 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
     int lineno = 0;
     size_t pos = 0;
     char buf[1024];
-    if (memchr(text, '\0', len))
-        return sv_fail(err, name, 0, NULL, "binary file (contains a NUL byte)");
+    const char *nul = memchr(text, '\0', len);
+    if (nul) {
+        int ln = 1;
+        for (const char *q = text; q < nul; q++)
+            ln += *q == '\n';
+        return sv_fail(err, name, ln, NULL, "binary file (a NUL byte)");
+    }
     while (pos < len) {
         size_t e = pos;
         while (e < len && text[e] != '\n')

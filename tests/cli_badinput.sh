@@ -71,7 +71,7 @@ declare -A want=(
  [comma]=":8: J02: unexpected text ',5'" [unitonly]=":11: alpha0: 'deg' is not a number" [signonly]=":7: J01: '+' is not a number"
  [dupsec]=":15: initial: duplicate section" [unclosed]=":10: syntax error: section header" [emptykey]=":7: syntax error: empty key"
  [titlewrong]=":8: title: unknown key in [spacecraft]" [outside]=":1: junk: key outside any section"
- [control]=":7: control character 0x01" [binary]=": binary file" [empty]=":1: epsilon: missing required key"
+ [control]=":7: control character 0x01" [binary]=":1: binary file" [empty]=":1: epsilon: missing required key"
  [huge]=": file too large" [longline]=":2: line longer than" [dir]=": is a directory"
 )
 # each command, with what it needs besides the case file
