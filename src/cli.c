@@ -3,7 +3,7 @@
 #include "cli.h"
 #include "butenin.h"
 #include "caseini.h"
-#include "check.h"
+#include "checker.h"
 #include "compare.h"
 #include "trace.h"
 #include "validity.h"

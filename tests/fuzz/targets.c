@@ -9,7 +9,7 @@
  *                  printed value it reports is finite. */
 #include "butenin.h"
 #include "caseini.h"
-#include "check.h"
+#include "checker.h"
 #include "printed.h"
 #include "printer.h"
 #include <gsl/gsl_errno.h>

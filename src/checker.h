@@ -1,4 +1,4 @@
-/* check.h -- the paper's printed numbers against ours, with the errata ledger.
+/* checker.h -- the paper's printed numbers against ours, with the errata ledger.
  *
  * Every number of paper/caseN.printed is matched to the computed number it
  * stands for (terms.h names), and gets a verdict:
@@ -10,8 +10,8 @@
  * has columns: id, kind, where, covers, printed, used, evidence, test.
  * `covers` is a comma-separated list of fnmatch(3) patterns over
  * "caseN.NAME", e.g. "case1.during.psi.v.product" or "case*.during.*.p.slope". */
-#ifndef SV_CHECK_H
-#define SV_CHECK_H
+#ifndef SV_CHECKER_H
+#define SV_CHECKER_H
 
 #include "butenin.h"
 #include "printed.h"

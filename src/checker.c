@@ -1,6 +1,6 @@
 #define _POSIX_C_SOURCE 200809L
-/* check.c -- printed versus computed (see check.h). */
-#include "check.h"
+/* checker.c -- printed versus computed (see checker.h). */
+#include "checker.h"
 #include "terms.h"
 #include <errno.h>
 #include <fnmatch.h>
