@@ -233,12 +233,9 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
     c->J01 = v[F_J01]; c->J02 = v[F_J02]; c->J03 = v[F_J03];
     c->alpha0 = v[F_A0]; c->dalpha = v[F_DA]; c->dtheta = v[F_DT];
     c->psi_init = v[F_PSI]; c->dpsi_init = v[F_DPSI]; c->u_init = v[F_U]; c->du_init = v[F_DU];
-    c->alpha0_is_deg = f[F_A0].is_deg; c->dalpha_is_deg = f[F_DA].is_deg;
-    c->dtheta_is_deg = f[F_DT].is_deg; c->psi_is_deg = f[F_PSI].is_deg;
     c->alpha0_deg = f[F_A0].is_deg ? f[F_A0].value : f[F_A0].value * 180.0 / M_PI;
     c->dalpha_deg = f[F_DA].is_deg ? f[F_DA].value : f[F_DA].value * 180.0 / M_PI;
     c->dtheta_deg = f[F_DT].is_deg ? f[F_DT].value : f[F_DT].value * 180.0 / M_PI;
-    c->psi_written = f[F_PSI].value;
     /* range checks, with the line of the offending key */
     const char *bad;
     char why[200];

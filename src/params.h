@@ -21,11 +21,9 @@ typedef struct {
     double dalpha;   /* slew range Delta alpha, rad */
     double dtheta;   /* slew duration Delta theta, rad of true anomaly */
     double psi_init, dpsi_init, u_init, du_init; /* state at theta = 0 */
-    /* the values as written in the file, in degrees where the file used deg
-       (for the paper-format header); NAN-free: copied from the file */
+    /* alpha0, Delta alpha, Delta theta in degrees as the file wrote them (or
+       converted exactly from rad), for the paper-format header */
     double alpha0_deg, dalpha_deg, dtheta_deg;
-    int alpha0_is_deg, dalpha_is_deg, dtheta_is_deg, psi_is_deg;
-    double psi_written; /* psi in the unit the file wrote */
 } sv_case;
 
 typedef struct {

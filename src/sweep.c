@@ -85,10 +85,10 @@ int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mo
     else if (strcmp(key, "J01") == 0) c->J01 = x;
     else if (strcmp(key, "J02") == 0) c->J02 = x;
     else if (strcmp(key, "J03") == 0) c->J03 = x;
-    else if (strcmp(key, "alpha0") == 0) { c->alpha0 = r; c->alpha0_deg = deg; c->alpha0_is_deg = is_deg; }
-    else if (strcmp(key, "delta_alpha") == 0) { c->dalpha = r; c->dalpha_deg = deg; c->dalpha_is_deg = is_deg; }
-    else if (strcmp(key, "delta_theta") == 0) { c->dtheta = r; c->dtheta_deg = deg; c->dtheta_is_deg = is_deg; }
-    else if (strcmp(key, "psi") == 0) { c->psi_init = r; c->psi_is_deg = is_deg; c->psi_written = x; }
+    else if (strcmp(key, "alpha0") == 0) { c->alpha0 = r; c->alpha0_deg = deg; }
+    else if (strcmp(key, "delta_alpha") == 0) { c->dalpha = r; c->dalpha_deg = deg; }
+    else if (strcmp(key, "delta_theta") == 0) { c->dtheta = r; c->dtheta_deg = deg; }
+    else if (strcmp(key, "psi") == 0) c->psi_init = r;
     else if (strcmp(key, "dpsi") == 0) c->dpsi_init = x;
     else if (strcmp(key, "u") == 0) c->u_init = x;
     else if (strcmp(key, "du") == 0) c->du_init = x;

@@ -47,6 +47,12 @@ case "$row" in "10	60	"*) ok "sweep: the first --vary varies slowest (row 13 is 
 # the sweep's point at Case 1 equals compare of Case 1 (401 points)
 p=$(echo "$row" | cut -f3); q=$("$S" compare cases/case1.ini --points 401 --format json | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["psi"]["max"])')
 "$PY" -c "import sys; a,b=float('$p'),float('$q'); sys.exit(0 if abs(a-b) <= 1e-6*b else 1)" && ok "sweep point = compare of the same case ($p)" "issue 5 consistency" || bad "sweep vs compare" "issue 5" "$p vs $q"
+# the progress line goes to a terminal only
+if command -v script >/dev/null; then
+    prog=$(script -qec "$S sweep cases/case1.ini --vary r_v=60:70:20 -o $T/pp.tsv" /dev/null | tr '\r' '\n' | grep -c 'sweep: 20/20 points')
+    [ "$prog" -ge 1 ] && ok "sweep progress line on a terminal" "issue 5" || bad "sweep progress" "issue 5" "none"
+fi
+"$S" sweep cases/case1.ini --vary r_v=60:70:20 -o "$T/pp.tsv" 2>"$T/pe"; [ ! -s "$T/pe" ] && ok "no progress line when stderr is not a terminal" "issue 5" || bad "sweep progress off a terminal" "issue 5" "$(head -c 80 "$T/pe")"
 "$S" sweep --help | grep -q "usage: slewvop sweep" && ok "sweep --help" "brief" || bad "sweep --help" "brief" "none"
 # determinism: every command twice gives the same bytes
 for c in "integrate cases/case4.ini --points 101" "solve cases/case4.ini" "solve cases/case4.ini --format json" \
