@@ -56,6 +56,28 @@ int main(void)
         }
         printf("%-8s all 8 cases, one orbit each, tol %.0e: %.2f ms CPU\n", steppers[s], SV_DEFAULT_TOL, total);
     }
+    /* work-precision with CPU time (the report plots evaluations, which do
+       not vary from run to run) */
+    {
+        sv_case c1;
+        sv_error e1;
+        sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c1, &e1);
+        double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
+        sv_integ_opts ref = {"rkck", 1e-13, 0};
+        sv_integrate(&c1, &ref, t, 2, yr, NULL, &e1);
+        printf("work-precision, case 1, one orbit:\n%-8s %7s %9s %10s %12s\n", "stepper", "tol", "rhs", "cpu_ms", "end_err");
+        for (int st = 0; st < 3; st++)
+            for (int ex = 6; ex <= 12; ex++) {
+                sv_integ_opts o = {steppers[st], pow(10.0, -ex), 0};
+                sv_integ_stats ss;
+                double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
+                for (int r = 0; r < 10; r++)
+                    sv_integrate(&c1, &o, t, 2, y, &ss, &e1);
+                double ms = (clk(CLOCK_PROCESS_CPUTIME_ID) - t0) / 10 * 1e3;
+                printf("%-8s %7.0e %9lu %10.3f %12.2e\n", steppers[st], o.tol, ss.evals, ms,
+                       fmax(fabs(y[1][0] - yr[1][0]), fabs(y[1][2] - yr[1][2])));
+            }
+    }
     /* one solve */
     sv_case c;
     sv_error e;
