@@ -222,6 +222,14 @@ static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, double a,
     *g = 3 * S2 * p * p + 2 * W2 * p * p * p - kb * s * (2 * dp + da * dp + dp * dp);
 }
 
+void sv_fg_at(const sv_solution *s, double th, const double x[5], double *f, double *g)
+{
+    lin_state st = {x[0], x[1], x[2], x[3], x[4], 0};
+    sv_slew_state sl;
+    sv_slew_eval(&s->c, th, &sl);
+    fg_eval(&s->c, &s->k, s->d.lin.psi0, sv_slew_alpha_linear(&s->c, th), sl.da, sl.dda, &st, f, g);
+}
+
 void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
 {
     const sv_during *d = &s->d;

@@ -101,6 +101,9 @@ void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);     /* (44)-(45) *
    velocity form, after removing the forced part. */
 int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,
                           double *Ap, double *gp, double *Av, double *gv, sv_error *err);
+/* f, g of (32)-(33) at theta for a given state x = {psi~, psi~', psi~'', u,
+   u'} (alpha linearised (29), alpha', alpha'' of (28)). */
+void sv_fg_at(const sv_solution *s, double theta, const double x[5], double *f, double *g);
 /* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
 void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
 
