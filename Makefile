@@ -74,7 +74,7 @@ NORMPDF  = LC_ALL=C perl -pi -e 's/\(D:\d{14}/(D:19700101000000/g' $(1)
 
 FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $(R)/fig/validity.tex \
           $(R)/fig/workprec.tex
-FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
+FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/derivsummary.tex
 
@@ -123,6 +123,9 @@ $(R)/tex/checksummary.tex: $(PCASES:%=$(R)/data/check%.tsv) scripts/report_table
 $(R)/tex/accuracy.tex: $(CASES:%=$(R)/data/compare%.json) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py accuracy $(CASES:%=$(R)/data/compare%.json) > $@.tmp && mv $@.tmp $@
+$(R)/tex/acc%.tex: $(R)/data/compare%.json scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py accline $< > $@.tmp && mv $@.tmp $@
 $(R)/tex/errata.tex: paper/errata.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py errata $< > $@.tmp && mv $@.tmp $@

@@ -7,6 +7,7 @@ Standard library only.  Subcommands (each writes LaTeX to stdout):
   checksummary CHECK.tsv...  one summary line per case and the totals
   errata ERRATA.tsv          the errata ledger
   versions                   tool versions (gcc, GSL, gnuplot, pdfTeX, latexmk)
+  accline COMPARE.json       one case's accuracy sentence
   casemarks CASE.ini...      TSV "case delta_theta_deg r_v length_ratio" for the maps
 """
 import json
@@ -41,6 +42,16 @@ def accuracy(paths):
         out.append(' & '.join(row) + r' \\')
     out.append(r'\bottomrule\end{tabular}\end{center}')
     return '\n'.join(out)
+
+
+def accline(path):
+    d = json.load(open(path))
+    def part(k):
+        x, l = d[k], d['linear'][k]
+        return (r'max %s (during the slew %s, after %s), RMS %s; linear (40) max %s' %
+                (sci(x['max']), sci(x['max_during']), sci(x['max_after']), sci(x['rms']), sci(l['max'])))
+    return (r'\noindent\emph{Accuracy against the numerical solution over 1/12 orbit} (\cmd{slewvop compare}): '
+            r'$\psi$: %s rad; $u$: %s.' % (part('psi'), part('u')))
 
 
 def read_check(path):
@@ -139,7 +150,7 @@ def main(argv):
     cmd, args = argv[1], argv[2:]
     fn = {'accuracy': lambda: accuracy(args), 'check': lambda: check(args[0]),
           'checksummary': lambda: checksummary(args), 'errata': lambda: errata(args[0]),
-          'versions': versions, 'casemarks': lambda: casemarks(args)}.get(cmd)
+          'versions': versions, 'casemarks': lambda: casemarks(args), 'accline': lambda: accline(args[0])}.get(cmd)
     if fn is None:
         sys.exit('report_tables: unknown subcommand %r' % cmd)
     sys.stdout.write(fn() + '\n')
