@@ -12,6 +12,15 @@ do for [k=1:8] {
     f = sprintf('%s/case%d.tsv', dir, k)
     set title sprintf('Case %d', k) offset 0,-0.8
     if (k >= 7) { set xlabel '$\theta$ (deg)' } else { unset xlabel }
+    # about four labelled tics: step from the data range
+    stats f using ($3-$2) nooutput name 'P'
+    stats f using ($6-$5) nooutput name 'U'
+    lo = (P_min < U_min ? P_min : U_min); hi = (P_max > U_max ? P_max : U_max)
+    r = hi - lo; base = 10**floor(log10(r)); step = base/5
+    if (r/step > 6) { step = base/2 }
+    if (r/step > 6) { step = base }
+    if (r/step > 6) { step = 2*base }
+    set ytics step
     plot f using ($1*180/pi):($3-$2) with lines lw 1.5 lc rgb '#1f5fa8' title '$\psi$', \
          f using ($1*180/pi):($6-$5) with lines lw 1.5 lc rgb '#27ae60' title '$u$'
 }
