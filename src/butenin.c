@@ -8,6 +8,7 @@
  * sin(alpha)(2psi~' + alpha' psi~' + psi~'^2); (43) has omega_p in the
  * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22". */
 #include "butenin.h"
+#include "eom.h"
 #include "slew.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -17,12 +18,8 @@
 
 /* ---------- slew averages (18)-(20) ---------- */
 
-typedef struct {
-    double s, c, s2, c2; /* averages of sin a, cos a, sin 2a, cos 2a */
-} averages;
-
 /* (18), (19) during the slew (a uniform in [alpha0, alpha_f]); (20) after. */
-static void slew_averages(const sv_case *c, int after, averages *av)
+void sv_slew_means(const sv_case *c, int after, sv_means *av)
 {
     double a0 = c->alpha0, af = sv_alpha_f(c), da = c->dalpha;
     if (after || fabs(da) < 1e-12) {
@@ -56,8 +53,8 @@ static void coefficients(const sv_case *c, const sv_consts *K, int after, sv_lin
 {
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4;
     const double b1 = K->beta1, b2 = K->beta2, dJ = c->J02 - c->J01;
-    averages av;
-    slew_averages(c, after, &av);
+    sv_means av;
+    sv_slew_means(c, after, &av);
     /* (17): tan 2psi0 = -num/den; atan2 picks the branch with C13 > 0 */
     double num = k * el * av.s + e * el * el * e3 * av.s2;
     double den = dJ + k * (1 + el * av.c) + e * el * el * e3 * av.c2;
@@ -112,7 +109,7 @@ int sv_linear_modes(sv_linear *L, sv_error *err)
 
 /* ---------- (44)-(45) ---------- */
 
-void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f)
+double sv_forced_amplitudes(const sv_linear *L, sv_forcing *f)
 {
     double w2 = f->omega * f->omega;
     double a = L->C13 - w2 * L->C11, b = L->C14 - w2 * L->C12;
@@ -120,6 +117,7 @@ void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f)
     f->Delta = a * d - b * c;
     f->A1 = (f->D1 * d - f->D2 * b) / f->Delta;   /* (44) */
     f->A2 = (a * f->D2 - c * f->D1) / f->Delta;   /* (45) */
+    return fabs(f->Delta) / (fabs(a * d) + fabs(b * c));
 }
 
 /* ---------- (30)-(31) ---------- */
@@ -297,7 +295,6 @@ static void rates(const sv_linear *L, const double F[4], const double G[4], doub
 
 /* ---------- after the slew: phase averages of f*, g* (38)-(39) ---------- */
 
-
 static void fg_after(const sv_solution *s, const sv_after *A, double t1, double t2, double *f, double *g)
 {
     const sv_case *c = &s->c;
@@ -407,12 +404,9 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
         return -1;
     forcing_table(c, &s->k, d->lin.psi0, d->f);         /* (30)-(31) */
     for (int i = 0; i < SV_NFORCE; i++) {
-        sv_forced_amplitudes(&d->lin, &d->f[i]);        /* (44)-(45) */
+        double rel = sv_forced_amplitudes(&d->lin, &d->f[i]);   /* (44)-(45) */
         const sv_forcing *f = &d->f[i];
-        double a = d->lin.C13 - f->omega * f->omega * d->lin.C11, dd = d->lin.C24 - f->omega * f->omega * d->lin.C22;
-        double b = d->lin.C14 - f->omega * f->omega * d->lin.C12, cc = d->lin.C23 - f->omega * f->omega * d->lin.C21;
-        double scale = fabs(a * dd) + fabs(b * cc);
-        if (!(fabs(f->Delta) > 1e-10 * scale) || !gsl_finite(f->A1) || !gsl_finite(f->A2))
+        if (!(rel > 1e-10) || !gsl_finite(f->A1) || !gsl_finite(f->A2))
             return sv_fail(err, NULL, 0, "Delta_i", "resonance: Delta_%d = %.6g of (44)-(45) vanishes (omega_%d = %.6g, omega_p = %.6g, omega_v = %.6g)",
                            f->i, f->Delta, f->i, f->omega, d->lin.omega_p, d->lin.omega_v);
     }
@@ -507,8 +501,6 @@ double sv_const_u_during(const sv_solution *s)
 {
     return s->d.f[0].A2 * sin(s->d.f[0].gamma);
 }
-
-#include "eom.h"
 
 double sv_forcing_residual(const sv_solution *s, int eq)
 {

@@ -82,6 +82,13 @@ typedef struct {
     sv_after a_lin;   /* after the slew, started from the linear (40); rates zero */
 } sv_solution;
 
+/* Averages of sin a, cos a, sin 2a, cos 2a: over the slew with a uniform
+   in [alpha0, alpha_f] (18), (19), or at alpha_f after it (20). */
+typedef struct {
+    double s, c, s2, c2;
+} sv_means;
+void sv_slew_means(const sv_case *c, int after, sv_means *m);
+
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err);
 
 /* Closed form (51) for theta <= Dtheta, (52) after: y = psi, psi', u, u'. */
@@ -96,7 +103,8 @@ double sv_const_u_during(const sv_solution *s);
 
 /* Building blocks, exposed for tests and the teaching trace. */
 int sv_linear_modes(sv_linear *L, sv_error *err);                 /* (41)-(43), (48) */
-void sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);     /* (44)-(45) */
+/* (44)-(45); returns |Delta_i| relative to its terms (small: resonance). */
+double sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);
 /* A_p(0), gamma_p(0), A_v(0), gamma_v(0): (40) inverted at theta = 0 in the
    velocity form, after removing the forced part. */
 int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,

@@ -1,11 +1,11 @@
 /* caseini.c -- strict INI reader for case files (see caseini.h). */
 #include "caseini.h"
+#include "textfile.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 typedef enum { U_NONE, U_ANGLE } unit_kind;
 
@@ -251,29 +251,11 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
 
 int sv_case_read(const char *path, sv_radians_mode mode, sv_case *c, sv_error *err)
 {
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
-    if (S_ISDIR(st.st_mode))
-        return sv_fail(err, path, 0, NULL, "is a directory, not a case file");
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
-    char *buf = malloc(SV_CASE_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(fp);
-        return sv_fail(err, path, 0, NULL, "out of memory");
-    }
-    size_t n = fread(buf, 1, SV_CASE_MAX_BYTES + 1, fp);
-    int rerr = ferror(fp);
-    fclose(fp);
-    int rc;
-    if (rerr)
-        rc = sv_fail(err, path, 0, NULL, "read error");
-    else if (n > SV_CASE_MAX_BYTES)
-        rc = sv_fail(err, path, 0, NULL, "file too large (over %d bytes) for a case file", SV_CASE_MAX_BYTES);
-    else
-        rc = sv_case_parse(path, buf, n, mode, c, err);
+    char *buf;
+    size_t n;
+    if (sv_read_text(path, SV_CASE_MAX_BYTES, "a case file", &buf, &n, err))
+        return -1;
+    int rc = sv_case_parse(path, buf, n, mode, c, err);
     free(buf);
     return rc;
 }

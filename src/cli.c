@@ -59,6 +59,31 @@ static int fail(const sv_error *e)
     return 1;
 }
 
+/* --format: dflt when not given, else one of the words of `allowed`
+ * ("paper json tex"); an error message names them. */
+static int pick_format(opts *o, const char *dflt, const char *allowed)
+{
+    if (!o->format) {
+        o->format = dflt;
+        return 0;
+    }
+    char words[64], msg[128] = "";
+    snprintf(words, sizeof words, "%s", allowed);
+    int n = 0;
+    const char *w[8];
+    for (char *t = strtok(words, " "); t && n < 8; t = strtok(NULL, " "))
+        w[n++] = t;
+    for (int i = 0; i < n; i++)
+        if (strcmp(o->format, w[i]) == 0)
+            return 0;
+    for (int i = 0; i < n; i++) {
+        size_t l = strlen(msg);
+        snprintf(msg + l, sizeof msg - l, "%s%s", i == 0 ? "" : i + 1 < n ? ", " : " or ", w[i]);
+    }
+    fprintf(stderr, "slewvop: %s: --format: '%s' is not %s\n", o->cmd, o->format, msg);
+    return 1;
+}
+
 /* ---- help texts ---- */
 
 static const char *help_main =
@@ -214,7 +239,7 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
     memset(o, 0, sizeof *o);
     o->cmd = argv[1];
     o->rad = SV_RAD_PAPER;
-    o->points = 1001;
+    o->points = 0; /* not given: each command has its default */
     o->tol = SV_DEFAULT_TOL;
     o->stepper = SV_DEFAULT_STEPPER;
     o->to = "twelfth";
@@ -330,11 +355,8 @@ static int resolve_end(const opts *o, const sv_case *c, double *end)
 static double *grid(double end, long n)
 {
     double *t = malloc((size_t)n * sizeof *t);
-    if (!t)
-        return NULL;
-    for (long j = 0; j < n; j++)
-        t[j] = end * (double)j / (double)(n - 1);
-    t[n - 1] = end;
+    if (t)
+        sv_theta_grid(end, (size_t)n, t);
     return t;
 }
 
@@ -356,10 +378,12 @@ static int finish(const opts *o, sv_buf *b)
     return rc;
 }
 
-/* The theta grid of --to/--points and room for the states; on failure
- * prints the message and returns 1. */
-static int alloc_grid(const opts *o, double end, double **t, double (**y)[4])
+/* The theta grid of --to/--points (default 1001) and room for the states;
+ * on failure prints the message and returns 1. */
+static int alloc_grid(opts *o, double end, double **t, double (**y)[4])
 {
+    if (!o->points)
+        o->points = 1001;
     *t = grid(end, o->points);
     *y = malloc((size_t)o->points * sizeof **y);
     if (!*t || !*y) {
@@ -438,19 +462,14 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     return 0;
 }
 
-/* begin(), then read and solve the case (printing any validity warning when
- * warn is set). */
+/* begin(), then read and solve the case. */
 static int begin_solved(int argc, char **argv, const optspec *spec, int npos, const char *help, opts *o,
-                        sv_case *c, sv_solution *s, int warn, int *code)
+                        sv_case *c, sv_solution *s, int *code)
 {
     if (begin(argc, argv, spec, npos, help, o, code))
         return 1;
     *code = 1;
-    if (load_and_solve(o, c, s))
-        return 1;
-    if (warn)
-        print_warnings(o->pos[0], s);
-    return 0;
+    return load_and_solve(o, c, s);
 }
 
 static int cmd_solve(int argc, char **argv)
@@ -460,10 +479,8 @@ static int cmd_solve(int argc, char **argv)
     int code;
     if (begin(argc, argv, spec, 1, help_solve, &o, &code))
         return code;
-    if (!o.format)
-        o.format = "paper";
-    if (strcmp(o.format, "paper") && strcmp(o.format, "json") && strcmp(o.format, "tex"))
-        return die("%s: --format: '%s' is not paper, json or tex", o.cmd, o.format);
+    if (pick_format(&o, "paper", "paper json tex"))
+        return 1;
     sv_case c;
     static sv_solution s;
     if (load_and_solve(&o, &c, &s))
@@ -488,7 +505,7 @@ static int cmd_analytic(int argc, char **argv)
     sv_case c;
     static sv_solution s;
     int code;
-    if (begin_solved(argc, argv, spec, 1, help_analytic, &o, &c, &s, 0, &code))
+    if (begin_solved(argc, argv, spec, 1, help_analytic, &o, &c, &s, &code))
         return code;
     double end;
     if (resolve_end(&o, &c, &end))
@@ -516,7 +533,7 @@ static int cmd_check(int argc, char **argv)
     sv_case c;
     static sv_solution s;
     int code;
-    if (begin_solved(argc, argv, spec, 2, help_check, &o, &c, &s, 0, &code))
+    if (begin_solved(argc, argv, spec, 2, help_check, &o, &c, &s, &code))
         return code;
     static sv_printed p;
     static sv_ledger L;
@@ -590,14 +607,9 @@ static int cmd_compare(int argc, char **argv)
     int code;
     if (begin(argc, argv, spec, 1, help_compare, &o, &code))
         return code;
-    if (!o.format)
-        o.format = "text";
-    if (strcmp(o.format, "text") && strcmp(o.format, "json") && strcmp(o.format, "tsv"))
-        return die("%s: --format: '%s' is not text, json or tsv", o.cmd, o.format);
-    int explicit_points = 0;
-    for (int i = 2; i < argc; i++)
-        explicit_points |= strncmp(argv[i], "--points", 8) == 0;
-    if (!explicit_points)
+    if (pick_format(&o, "text", "text json tsv"))
+        return 1;
+    if (!o.points)
         o.points = 2001;
     sv_case c;
     static sv_solution s;
@@ -652,10 +664,8 @@ static int cmd_trace(int argc, char **argv)
     int code;
     if (begin(argc, argv, spec, 1, help_trace, &o, &code))
         return code;
-    if (!o.format)
-        o.format = "text";
-    if (strcmp(o.format, "text") && strcmp(o.format, "tex"))
-        return die("%s: --format: '%s' is not text or tex", o.cmd, o.format);
+    if (pick_format(&o, "text", "text tex"))
+        return 1;
     sv_case c;
     static sv_solution s;
     if (load_and_solve(&o, &c, &s))

@@ -39,8 +39,7 @@ int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t 
         free(t); free(num); free(ana); free(lin);
         return sv_fail(err, NULL, 0, NULL, "out of memory for %zu points", n);
     }
-    for (size_t j = 0; j < n; j++)
-        t[j] = j + 1 < n ? end * (double)j / (double)(n - 1) : end;
+    sv_theta_grid(end, n, t);
     if (sv_integrate(&s->c, o, t, n, num, NULL, err)) {
         free(t); free(num); free(ana); free(lin);
         return -1;

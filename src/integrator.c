@@ -68,6 +68,12 @@ static const gsl_odeiv2_step_type *step_type(const char *name)
     return NULL;
 }
 
+void sv_theta_grid(double end, size_t n, double *theta)
+{
+    for (size_t j = 0; j < n; j++)
+        theta[j] = j + 1 < n ? end * (double)j / (double)(n - 1) : end;
+}
+
 int sv_stepper_known(const char *name) { return step_type(name) != NULL; }
 
 /* Advance y from *t to t1 with one phase's system. */

@@ -33,6 +33,10 @@ typedef struct {
 #define SV_DEFAULT_TOL 1e-10
 #define SV_DEFAULT_STEPPER "rk8pd"
 
+/* n >= 2 evenly spaced sample points from 0 to end inclusive (the last
+   exactly end), the grid of --to/--points. */
+void sv_theta_grid(double end, size_t n, double *theta);
+
 /* Returns 1 if name is a known stepper. */
 int sv_stepper_known(const char *name);
 

@@ -1,11 +1,11 @@
 /* printed.c -- parser of the paper's printed expressions (see printed.h). */
 #include "printed.h"
+#include "textfile.h"
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #define MAXTEXT 8192
 
@@ -283,23 +283,13 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
 
 int sv_printed_read(const char *path, sv_printed *p, sv_error *err)
 {
-    struct stat st;
-    if (stat(path, &st) != 0)
-        return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
-    if (S_ISDIR(st.st_mode))
-        return sv_fail(err, path, 0, NULL, "is a directory");
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
-    static char text[MAXTEXT * 4];
-    size_t n = fread(text, 1, sizeof text, f);
-    int bad = ferror(f);
-    fclose(f);
-    if (bad)
-        return sv_fail(err, path, 0, NULL, "read error");
-    if (n >= sizeof text)
-        return sv_fail(err, path, 0, NULL, "file too large");
-    return sv_printed_parse(path, text, n, p, err);
+    char *text;
+    size_t n;
+    if (sv_read_text(path, MAXTEXT * 4 - 1, "a printed-expression file", &text, &n, err))
+        return -1;
+    int rc = sv_printed_parse(path, text, n, p, err);
+    free(text);
+    return rc;
 }
 
 void sv_pexpr_eval(const sv_pexpr *e, double th, double *value, double *deriv)

@@ -206,11 +206,10 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
 
 /* ---------- LaTeX ---------- */
 
-static void tnum(sv_buf *b, double v)
+void sv_tex_number(sv_buf *b, double v, int digits)
 {
-    /* 6 significant digits, LaTeX-safe exponent */
     char t[64];
-    snprintf(t, sizeof t, "%.6g", v == 0 ? 0.0 : v);
+    snprintf(t, sizeof t, "%.*g", digits, v == 0 ? 0.0 : v);
     char *e = strchr(t, 'e');
     if (e) {
         *e = '\0';
@@ -219,6 +218,8 @@ static void tnum(sv_buf *b, double v)
         sv_buf_printf(b, "$%s$", t);
     }
 }
+
+static void tnum(sv_buf *b, double v) { sv_tex_number(b, v, 6); }
 
 void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
 {

@@ -20,6 +20,9 @@ void sv_print_paper(sv_buf *b, const sv_solution *s, sv_radians_mode mode, int a
 void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
 void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
 
+/* v in math mode with `digits` significant digits, the exponent as \times10^{n}. */
+void sv_tex_number(sv_buf *b, double v, int digits);
+
 /* Returns 0 if every printed coefficient is finite, else -1 with err. */
 int sv_solution_check_finite(const sv_solution *s, sv_error *err);
 

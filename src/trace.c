@@ -5,7 +5,6 @@
 #include "printer.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -34,17 +33,10 @@ static void val(tr *t, const char *name, const char *texname, double v)
 static void check(tr *t, const char *what, double v)
 {
     if (t->tex) {
-        char num[64];
-        snprintf(num, sizeof num, "%.3g", v == 0 ? 0.0 : v);
-        char *e = strchr(num, 'e');
-        if (e) {
-            *e = '\0';
-            sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: $%s\\times10^{%d}$.\n", what, num, atoi(e + 1));
-        } else {
-            sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: $%s$.\n", what, num);
-        }
-    }
-    else
+        sv_buf_printf(t->b, "\n\n\\noindent\\emph{Check:} %s: ", what);
+        sv_tex_number(t->b, v, 3);
+        sv_buf_puts(t->b, ".\n");
+    } else
         sv_buf_printf(t->b, "  check: %s: %.3g\n", what, v);
 }
 
@@ -95,18 +87,16 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
          "averages of sin alpha, cos alpha are taken with alpha uniform over the slew.",
          "The average gravitational moment over the slew (terms in $u$ ignored) vanishes at $\\psi_0$; the "
          "averages of $\\sin\\alpha$, $\\cos\\alpha$ are taken with $\\alpha$ uniform over the slew.");
-    double sb = fabs(c->dalpha) > 1e-12 ? (cos(c->alpha0) - cos(sv_alpha_f(c))) / c->dalpha : sin(c->alpha0);
-    double cb = fabs(c->dalpha) > 1e-12 ? (sin(sv_alpha_f(c)) - sin(c->alpha0)) / c->dalpha : cos(c->alpha0);
-    val(&t, "mean sin a", "\\overline{\\sin\\alpha}", sb);
-    val(&t, "mean cos a", "\\overline{\\cos\\alpha}", cb);
+    sv_means mn;
+    sv_slew_means(c, 0, &mn);
+    val(&t, "mean sin a", "\\overline{\\sin\\alpha}", mn.s);
+    val(&t, "mean cos a", "\\overline{\\cos\\alpha}", mn.c);
     val(&t, "psi0", "\\psi_0", L->psi0);
     {
         /* the averaged moment S0 of (25) at psi0, by its own formula */
         const double e = c->eps, el = c->eps_l, k = s->k.k, e3 = s->k.eps3;
-        double s2b = fabs(c->dalpha) > 1e-12 ? (cos(2 * c->alpha0) - cos(2 * sv_alpha_f(c))) / (2 * c->dalpha) : sin(2 * c->alpha0);
-        double c2b = fabs(c->dalpha) > 1e-12 ? (sin(2 * sv_alpha_f(c)) - sin(2 * c->alpha0)) / (2 * c->dalpha) : cos(2 * c->alpha0);
-        double m = (c->J02 - c->J01 + k * (1 + el * cb) + e * el * el * e3 * c2b) * sin(2 * L->psi0) +
-                   (k * el * sb + e * el * el * e3 * s2b) * cos(2 * L->psi0);
+        double m = (c->J02 - c->J01 + k * (1 + el * mn.c) + e * el * el * e3 * mn.c2) * sin(2 * L->psi0) +
+                   (k * el * mn.s + e * el * el * e3 * mn.s2) * cos(2 * L->psi0);
         check(&t, tex ? "average gravitational moment at $\\psi_0$" : "average gravitational moment at psi0", m);
     }
 

@@ -4,8 +4,7 @@
 # stderr and writes nothing to stdout or to -o FILE.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'chmod -R u+rwx "$T"; rm -rf "$T"' EXIT
-ok()  { echo "PASS $1 [$2]"; }
-bad() { echo "FAIL $1: $3 [$2]"; }
+. "$(dirname "$0")/lib.sh"
 G=cases/case1.ini
 # mk NAME SED-EXPRESSION : a variant of case 1
 mk() { sed -e "$2" "$G" > "$T/$1.ini"; }
@@ -76,26 +75,15 @@ declare -A want=(
 )
 # each command, with what it needs besides the case file
 cmds=("integrate" "solve" "analytic" "compare" "trace" "check @ paper/case1.printed" "sweep @ --vary r_v=60:61:2")
-run_one() {  # label want-substring command-args...
-    local label=$1 w=$2; shift 2
-    rm -f "$T/out"
-    "$S" "$@" -o "$T/out" >"$T/so" 2>"$T/se" </dev/null; local rc=$?
-    if [ $rc -ne 0 ] && [ ! -s "$T/so" ] && [ ! -e "$T/out" ] && [ "$(wc -l <"$T/se")" = 1 ] \
-       && grep -qF -- "slewvop: $w" "$T/se" && ! ls "$T" | grep -q '^out\.tmp'; then
-        ok "$label" "issue 6 error contract"
-    else
-        bad "$label" "issue 6 error contract" "rc=$rc stdout=$(wc -c <"$T/so")B out=$([ -e "$T/out" ] && echo yes || echo no) stderr='$(head -3 "$T/se")' want 'slewvop: $w'"
-    fi
-}
 for name in $(printf '%s\n' "${!want[@]}" | sort); do
     f="$T/$name.ini"
     for c in "${cmds[@]}"; do
         read -r -a parts <<< "${c/@/$f}"
         [ "${parts[1]:-}" = "" ] && parts+=("$f")
-        run_one "$name: ${parts[0]}" "$f${want[$name]}" "${parts[@]}"
+        expect_error "$name: ${parts[0]}" "$f${want[$name]}" "${parts[@]}"
     done
 done
-run_one "missing file: solve" "$T/nope.ini: cannot open" solve "$T/nope.ini"
+expect_error "missing file: solve" "$T/nope.ini: cannot open" solve "$T/nope.ini"
 # not readable: root reads anything, so test as user nobody where setpriv exists
 if [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null && ! setpriv --reuid=65534 --regid=65534 --clear-groups "$S" --help >/dev/null 2>&1; then
     echo "NOTE: user nobody cannot run $S here (folder permissions): the unreadable-file test is skipped"
@@ -106,7 +94,7 @@ elif [ "$(id -u)" = 0 ] && command -v setpriv >/dev/null; then
         || bad "unreadable file" "issue 6 error contract" "rc=$rc '$out'"
 elif [ "$(id -u)" != 0 ]; then
     cp "$G" "$T/noread.ini"; chmod 000 "$T/noread.ini"
-    run_one "unreadable file" "$T/noread.ini: cannot open: Permission denied" solve "$T/noread.ini"
+    expect_error "unreadable file" "$T/noread.ini: cannot open: Permission denied" solve "$T/noread.ini"
 fi
 # -o into a folder that does not exist: an error, nothing on stdout
 "$S" solve "$G" -o "$T/no/such/dir/out" >"$T/so" 2>"$T/se"; rc=$?
@@ -114,34 +102,34 @@ fi
     && ok "-o into a missing folder" "issue 6 error contract" || bad "-o missing folder" "issue 6" "rc=$rc $(cat "$T/se")"
 # bad flags, for every command
 for c in integrate solve analytic compare trace; do
-    run_one "$c: unknown option" "$c: unknown option '--frobnicate'" $c "$G" --frobnicate
-    run_one "$c: extra argument" "$c: unexpected argument 'extra'" $c "$G" extra
-    run_one "$c: --radians bad" "$c: --radians: 'grads' is not paper or exact" $c "$G" --radians grads
+    expect_error "$c: unknown option" "$c: unknown option '--frobnicate'" $c "$G" --frobnicate
+    expect_error "$c: extra argument" "$c: unexpected argument 'extra'" $c "$G" extra
+    expect_error "$c: --radians bad" "$c: --radians: 'grads' is not paper or exact" $c "$G" --radians grads
 done
 for c in integrate analytic compare; do
-    run_one "$c: --points 0" "$c: --points: '0' is not an integer" $c "$G" --points 0
-    run_one "$c: --points x" "$c: --points: 'x' is not an integer" $c "$G" --points x
-    run_one "$c: --to not a number" "$c: --to: 'soon' is not slew" $c "$G" --to soon
-    run_one "$c: --to negative" "$c: --to: '-1' is not slew" $c "$G" --to -1
+    expect_error "$c: --points 0" "$c: --points: '0' is not an integer" $c "$G" --points 0
+    expect_error "$c: --points x" "$c: --points: 'x' is not an integer" $c "$G" --points x
+    expect_error "$c: --to not a number" "$c: --to: 'soon' is not slew" $c "$G" --to soon
+    expect_error "$c: --to negative" "$c: --to: '-1' is not slew" $c "$G" --to -1
 done
 for c in integrate compare; do
-    run_one "$c: --tol -1" "$c: --tol: '-1' is not a number" $c "$G" --tol -1
-    run_one "$c: --tol 1e-300" "$c: --tol: '1e-300' is not a number" $c "$G" --tol 1e-300
-    run_one "$c: --stepper euler" "$c: --stepper: unknown stepper 'euler'" $c "$G" --stepper euler
+    expect_error "$c: --tol -1" "$c: --tol: '-1' is not a number" $c "$G" --tol -1
+    expect_error "$c: --tol 1e-300" "$c: --tol: '1e-300' is not a number" $c "$G" --tol 1e-300
+    expect_error "$c: --stepper euler" "$c: --stepper: unknown stepper 'euler'" $c "$G" --stepper euler
 done
-run_one "sweep: no --vary" "sweep: --vary KEY=FROM:TO:N is required" sweep "$G"
-run_one "sweep: bad --vary" "--vary: 'r_v' is not KEY=FROM:TO:N" sweep "$G" --vary r_v
-run_one "sweep: unknown key" "--vary: unknown key 'speed'" sweep "$G" --vary speed=1:2:3
-run_one "sweep: angle without unit" "--vary: 'delta_theta=5:10:3': an angle needs the unit deg or rad" sweep "$G" --vary delta_theta=5:10:3
-run_one "sweep: N = 0" "--vary: 'r_v=60:70:0': N must be an integer" sweep "$G" --vary r_v=60:70:0
-run_one "sweep: -j 0" "sweep: -j: '0' is not an integer" sweep "$G" --vary r_v=60:70:2 -j 0
-run_one "check: missing printed argument" "check: missing argument" check "$G"
-run_one "integrator failure (step budget)" "$G: integrator failed at theta = " integrate "$G" --max-steps 10 --points 2 --to orbit
+expect_error "sweep: no --vary" "sweep: --vary KEY=FROM:TO:N is required" sweep "$G"
+expect_error "sweep: bad --vary" "--vary: 'r_v' is not KEY=FROM:TO:N" sweep "$G" --vary r_v
+expect_error "sweep: unknown key" "--vary: unknown key 'speed'" sweep "$G" --vary speed=1:2:3
+expect_error "sweep: angle without unit" "--vary: 'delta_theta=5:10:3': an angle needs the unit deg or rad" sweep "$G" --vary delta_theta=5:10:3
+expect_error "sweep: N = 0" "--vary: 'r_v=60:70:0': N must be an integer" sweep "$G" --vary r_v=60:70:0
+expect_error "sweep: -j 0" "sweep: -j: '0' is not an integer" sweep "$G" --vary r_v=60:70:2 -j 0
+expect_error "check: missing printed argument" "check: missing argument" check "$G"
+expect_error "integrator failure (step budget)" "$G: integrator failed at theta = " integrate "$G" --max-steps 10 --points 2 --to orbit
 # degenerate physics: see tests/test_degenerate.c (a resonance found with a GSL
 # root finder, singular matrices) and the case file it writes
 if [ -f build/degenerate/resonance.ini ]; then
     for c in solve analytic compare trace; do
-        run_one "resonance: $c" "build/degenerate/resonance.ini: Delta_i: resonance: Delta_9 = " $c build/degenerate/resonance.ini
+        expect_error "resonance: $c" "build/degenerate/resonance.ini: Delta_i: resonance: Delta_9 = " $c build/degenerate/resonance.ini
     done
 fi
 exit 0

@@ -3,8 +3,7 @@
 # Prints PASS/FAIL lines (counted by tests/run.sh).
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-ok()  { echo "PASS $1 [$2]"; }
-bad() { echo "FAIL $1: $3 [$2]"; }
+. "$(dirname "$0")/lib.sh"
 # header and row count
 out=$("$S" integrate cases/case1.ini --points 11)
 [ "$(echo "$out" | head -1)" = "# theta psi dpsi u du" ] && ok "integrate header" "issue 2 interface" || bad "integrate header" "issue 2 interface" "$(echo "$out" | head -1)"
@@ -28,28 +27,17 @@ ls "$T" | grep -q tmp && bad "-o leaves no temporary" "atomic write" "found" || 
 "$S" integrate --help | grep -q "usage: slewvop integrate" && ok "integrate --help" "brief" || bad "integrate --help" "brief" "no usage"
 "$S" --help | grep -q "commands:" && ok "slewvop --help" "brief" || bad "slewvop --help" "brief" "no command list"
 # errors: one line, non-zero exit, nothing on stdout, no -o file
-check_err() {  # name want-substring args...
-    local name=$1 want=$2; shift 2
-    rm -f "$T/out.tsv"
-    "$S" "$@" >"$T/so" 2>"$T/se"; rc=$?
-    lines=$(wc -l <"$T/se")
-    if [ $rc -ne 0 ] && [ ! -s "$T/so" ] && [ ! -e "$T/out.tsv" ] && [ "$lines" = 1 ] && grep -qF -- "$want" "$T/se"; then
-        ok "$name" "error contract"
-    else
-        bad "$name" "error contract" "rc=$rc stdout=$(wc -c <"$T/so")B stderr='$(cat "$T/se")' want '$want'"
-    fi
-}
 printf '[case]\n[spacecraft]\nepsilon = 0.02\n' > "$T/short.ini"
 sed 's/^r_v = 60 .*/r_v = -60/' cases/case1.ini > "$T/neg.ini"
-check_err "missing file" "slewvop: nofile.ini: cannot open" integrate nofile.ini -o "$T/out.tsv"
-check_err "missing key names file, line, key" "slewvop: $T/short.ini:2: length_ratio: missing required key" integrate "$T/short.ini" -o "$T/out.tsv"
-check_err "negative r_v names line 6" "slewvop: $T/neg.ini:6: r_v: value -60 out of range" integrate "$T/neg.ini" -o "$T/out.tsv"
-check_err "unknown option" "slewvop: integrate: unknown option '--frobnicate'" integrate cases/case1.ini --frobnicate -o "$T/out.tsv"
-check_err "--points 0" "slewvop: integrate: --points: '0' is not an integer" integrate cases/case1.ini --points 0 -o "$T/out.tsv"
-check_err "--tol -1" "slewvop: integrate: --tol: '-1' is not a number" integrate cases/case1.ini --tol -1 -o "$T/out.tsv"
-check_err "--to not a number" "slewvop: integrate: --to: 'soon' is not slew" integrate cases/case1.ini --to soon -o "$T/out.tsv"
-check_err "--stepper unknown" "slewvop: integrate: --stepper: unknown stepper 'euler'" integrate cases/case1.ini --stepper euler -o "$T/out.tsv"
-check_err "--radians bad" "slewvop: integrate: --radians: 'grads' is not paper or exact" integrate cases/case1.ini --radians grads -o "$T/out.tsv"
-check_err "unknown command" "slewvop: unknown command 'integrat'" integrat cases/case1.ini
-check_err "missing argument" "slewvop: integrate: missing argument" integrate
+expect_error "missing file" "nofile.ini: cannot open" integrate nofile.ini
+expect_error "missing key names file, line, key" "$T/short.ini:2: length_ratio: missing required key" integrate "$T/short.ini"
+expect_error "negative r_v names line 6" "$T/neg.ini:6: r_v: value -60 out of range" integrate "$T/neg.ini"
+expect_error "unknown option" "integrate: unknown option '--frobnicate'" integrate cases/case1.ini --frobnicate
+expect_error "--points 0" "integrate: --points: '0' is not an integer" integrate cases/case1.ini --points 0
+expect_error "--tol -1" "integrate: --tol: '-1' is not a number" integrate cases/case1.ini --tol -1
+expect_error "--to not a number" "integrate: --to: 'soon' is not slew" integrate cases/case1.ini --to soon
+expect_error "--stepper unknown" "integrate: --stepper: unknown stepper 'euler'" integrate cases/case1.ini --stepper euler
+expect_error "--radians bad" "integrate: --radians: 'grads' is not paper or exact" integrate cases/case1.ini --radians grads
+expect_error "unknown command" "unknown command 'integrat'" integrat cases/case1.ini
+expect_error "missing argument" "integrate: missing argument" integrate
 exit 0

@@ -2,8 +2,7 @@
 # cli_more.sh SLEWVOP -- compare, trace, sweep, warnings and determinism.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-ok()  { echo "PASS $1 [$2]"; }
-bad() { echo "FAIL $1: $3 [$2]"; }
+. "$(dirname "$0")/lib.sh"
 PY=$(command -v python3 || echo /usr/bin/python3)
 # compare --format json: the keys of issue 5, and the bound of the test suite
 "$S" compare cases/case1.ini --format json > "$T/c.json" 2>/dev/null

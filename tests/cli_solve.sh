@@ -3,8 +3,7 @@
 # counts per case (a regression that loses a match fails), errors.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-ok()  { echo "PASS $1 [$2]"; }
-bad() { echo "FAIL $1: $3 [$2]"; }
+. "$(dirname "$0")/lib.sh"
 PY=$(command -v python3 || echo /usr/bin/python3)
 
 out=$("$S" solve cases/case1.ini)
@@ -61,13 +60,9 @@ printf 'id\tkind\twhere\tcovers\tprinted\tused\tevidence\ttest\n' > "$T/empty.ts
 "$S" check cases/case1.ini paper/case1.printed --ledger "$T/empty.tsv" > "$T/c.tsv"; rc=$?
 [ "$rc" = 1 ] && grep -q "15 UNEXPLAINED" "$T/c.tsv" && ok "check without the ledger: 15 UNEXPLAINED, exit 1" "check contract" || bad "check empty ledger" "check contract" "rc=$rc $(tail -1 "$T/c.tsv")"
 # errors
-check_err() { local name=$1 want=$2; shift 2
-    "$S" "$@" >"$T/so" 2>"$T/se"; rc=$?
-    if [ $rc -ne 0 ] && [ ! -s "$T/so" ] && [ "$(wc -l <"$T/se")" = 1 ] && grep -qF -- "$want" "$T/se"; then ok "$name" "error contract"
-    else bad "$name" "error contract" "rc=$rc stderr='$(cat "$T/se")'"; fi; }
-check_err "solve bad format" "slewvop: solve: --format: 'xml' is not paper, json or tex" solve cases/case1.ini --format xml
-check_err "check missing printed file" "slewvop: nope.printed: cannot open" check cases/case1.ini nope.printed
+expect_error "solve bad format" "solve: --format: 'xml' is not paper, json or tex" solve cases/case1.ini --format xml
+expect_error "check missing printed file" "nope.printed: cannot open" check cases/case1.ini nope.printed
 printf '[during]\npsi = 0.1 sin(3.0θ + )\n' > "$T/bad.printed"
-check_err "check malformed printed file" "slewvop: $T/bad.printed:2: expected a number" check cases/case1.ini "$T/bad.printed"
+expect_error "check malformed printed file" "$T/bad.printed:2: expected a number" check cases/case1.ini "$T/bad.printed"
 for c in solve analytic check; do "$S" $c --help | grep -q "usage: slewvop $c" && ok "$c --help" "brief" || bad "$c --help" "brief" "no usage"; done
 exit 0

@@ -4,8 +4,7 @@
 # give the same bytes.  Without TeX/gnuplot it checks the LaTeX fragments
 # instead and says so.
 cd "$(dirname "$0")/.." || exit 1
-ok()  { echo "PASS $1 [$2]"; }
-bad() { echo "FAIL $1: $3 [$2]"; }
+. "$(dirname "$0")/lib.sh"
 S=build/slewvop
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 if ! command -v latexmk >/dev/null || ! command -v pdflatex >/dev/null || ! command -v gnuplot >/dev/null \

@@ -1,0 +1,16 @@
+/* textfile.h -- reading a small input file whole.
+ *
+ * Contract: sv_read_text reads at most max bytes of path into a malloc'ed
+ * buffer (*data, *len; the caller frees it).  A path that does not exist or
+ * cannot be opened, a directory, a read error, or a file longer than max is
+ * an error "PATH: reason" naming `what` the file should be (e.g. "a case
+ * file").  Returns 0 or -1 with err. */
+#ifndef SV_TEXTFILE_H
+#define SV_TEXTFILE_H
+
+#include "error.h"
+#include <stddef.h>
+
+int sv_read_text(const char *path, size_t max, const char *what, char **data, size_t *len, sv_error *err);
+
+#endif
