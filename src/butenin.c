@@ -8,44 +8,12 @@
  * sin(alpha)(2psi~' + alpha' psi~' + psi~'^2); (43) has omega_p in the
  * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22". */
 #include "butenin.h"
-#include "eom.h"
 #include "slew.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_poly.h>
 #include <string.h>
-
-/* ---------- slew averages (18)-(20) ---------- */
-
-/* (18), (19) during the slew (a uniform in [alpha0, alpha_f]); (20) after. */
-void sv_slew_means(const sv_case *c, int after, sv_means *av)
-{
-    double a0 = c->alpha0, af = sv_alpha_f(c), da = c->dalpha;
-    if (after || fabs(da) < 1e-12) {
-        double a = after ? af : a0;
-        av->s = sin(a); av->c = cos(a); av->s2 = sin(2 * a); av->c2 = cos(2 * a);
-        return;
-    }
-    av->s = (cos(a0) - cos(af)) / da;                 /* (18) */
-    av->c = (sin(af) - sin(a0)) / da;                 /* (19) */
-    av->s2 = (cos(2 * a0) - cos(2 * af)) / (2 * da);  /* (18) for 2 alpha */
-    av->c2 = (sin(2 * af) - sin(2 * a0)) / (2 * da);  /* (19) for 2 alpha */
-}
-
-/* averages of cos(2 psi0 + a) and cos 2(psi0 + a), as used in (27) */
-static void phase_averages(const sv_case *c, int after, double psi0, double *A, double *B)
-{
-    double a0 = c->alpha0, af = sv_alpha_f(c), da = c->dalpha;
-    if (after || fabs(da) < 1e-12) {
-        double a = after ? af : a0;
-        *A = cos(2 * psi0 + a);
-        *B = cos(2 * psi0 + 2 * a);
-        return;
-    }
-    *A = (sin(2 * psi0 + af) - sin(2 * psi0 + a0)) / da;
-    *B = (sin(2 * psi0 + 2 * af) - sin(2 * psi0 + 2 * a0)) / (2 * da);
-}
 
 /* ---------- (17) and the C matrices (22), (27), (35)-(37) ---------- */
 
@@ -60,7 +28,7 @@ static void coefficients(const sv_case *c, const sv_consts *K, int after, sv_lin
     double den = dJ + k * (1 + el * av.c) + e * el * el * e3 * av.c2;
     L->psi0 = 0.5 * atan2(-num, den);
     double A, B;
-    phase_averages(c, after, L->psi0, &A, &B);
+    sv_slew_phase_means(c, after, L->psi0, &A, &B);
     /* (22) / (35) */
     L->C11 = c->J03 + e * e3 * el * el + k * (1 + el * av.c);
     L->C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
@@ -389,6 +357,49 @@ static int solve_after(const sv_solution *s, const double st[4], int with_rates,
     return 0;
 }
 
+/* ---------- finiteness of every coefficient ---------- */
+
+static int lin_finite(const sv_linear *L)
+{
+    double v[] = {L->psi0, L->C11, L->C12, L->C13, L->C14, L->C21, L->C22, L->C23, L->C24,
+                  L->detM, L->omega_p, L->omega_v, L->alpha_p, L->alpha_v, L->Delta};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!gsl_finite(v[i]))
+            return 0;
+    return 1;
+}
+
+static int after_finite(const sv_after *a)
+{
+    double v[] = {a->D23, a->A13, a->A23, a->start[0], a->start[1], a->start[2], a->start[3], a->A_p,
+                  a->gamma_p, a->A_v, a->gamma_v, a->F[0], a->F[1], a->F[2], a->F[3], a->G[0], a->G[1],
+                  a->G[2], a->G[3], a->dA_p, a->dA_v, a->dgamma_p, a->dgamma_v};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!gsl_finite(v[i]))
+            return 0;
+    return lin_finite(&a->lin);
+}
+
+int sv_solution_check_finite(const sv_solution *s, sv_error *err)
+{
+    const sv_during *d = &s->d;
+    double v[] = {d->A_p0, d->gamma_p0, d->A_v0, d->gamma_v0, d->F[0], d->F[1], d->F[2], d->F[3], d->G[0],
+                  d->G[1], d->G[2], d->G[3], d->dA_p, d->dgamma_p, d->dA_v, d->dgamma_v};
+    int ok = lin_finite(&d->lin);
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        ok = ok && gsl_finite(v[i]);
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &d->f[i];
+        ok = ok && gsl_finite(f->omega) && gsl_finite(f->gamma) && gsl_finite(f->D1) && gsl_finite(f->D2) &&
+             gsl_finite(f->Delta) && gsl_finite(f->A1) && gsl_finite(f->A2);
+    }
+    if (!ok)
+        return sv_fail(err, NULL, 0, "solution", "a during-slew coefficient is not finite");
+    if (!after_finite(&s->a) || !after_finite(&s->a_lin))
+        return sv_fail(err, NULL, 0, "solution", "an after-slew coefficient is not finite");
+    return 0;
+}
+
 /* ---------- the whole solution ---------- */
 
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err)
@@ -434,7 +445,7 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
         return -1;
     if (solve_after(s, stl, 0, &s->a_lin, err))
         return -1;
-    return 0;
+    return sv_solution_check_finite(s, err);
 }
 
 /* ---------- evaluation of the closed forms ---------- */
@@ -500,57 +511,4 @@ double sv_const_psi_during(const sv_solution *s)
 double sv_const_u_during(const sv_solution *s)
 {
     return s->d.f[0].A2 * sin(s->d.f[0].gamma);
-}
-
-double sv_forcing_residual(const sv_solution *s, int eq)
-{
-    const sv_case *c = &s->c;
-    sv_model m;
-    sv_model_init(&m, c);
-    const double w = c->dalpha / c->dtheta, Om = 2 * M_PI / c->dtheta;
-    double worst = 0;
-    for (int j = 0; j <= 200; j++) {
-        double th = c->dtheta * j / 200;
-        sv_slew_state st;
-        sv_slew_eval(c, th, &st);
-        double a = sv_slew_alpha_linear(c, th);
-        double y[4] = {s->d.lin.psi0, 0, 0, 0}, M[2][2], R[2];
-        sv_eom_slew_parts(&m, a, st.da, st.dda, y, M, R);
-        double sum = 0;
-        for (int i = 0; i < SV_NFORCE; i++)
-            sum += (eq ? s->d.f[i].D2 : s->d.f[i].D1) * sin(s->d.f[i].omega * th + s->d.f[i].gamma);
-        double r = sum + R[eq];
-        if (eq == 0)
-            r += 0.25 * s->k.k * c->eps_l * w * w * sin(a) * cos(2 * Om * th);
-        worst = fmax(worst, fabs(r));
-    }
-    return worst;
-}
-
-double sv_stiffness_check(const sv_solution *s)
-{
-    const sv_case *c = &s->c;
-    sv_model m;
-    sv_model_init(&m, c);
-    const int N = 2000;
-    double J[2][2] = {{0, 0}, {0, 0}};
-    for (int j = 0; j < N; j++) {
-        double a = fabs(c->dalpha) > 1e-12 ? c->alpha0 + c->dalpha * (j + 0.5) / N : c->alpha0;
-        for (int col = 0; col < 2; col++) {
-            double h = 1e-6, yp[4] = {s->d.lin.psi0, 0, 0, 0}, ym[4] = {s->d.lin.psi0, 0, 0, 0};
-            yp[2 * col] += h;
-            ym[2 * col] -= h;
-            double M[2][2], Rp[2], Rm[2];
-            sv_eom_slew_parts(&m, a, 0, 0, yp, M, Rp);
-            sv_eom_slew_parts(&m, a, 0, 0, ym, M, Rm);
-            for (int row = 0; row < 2; row++)
-                J[row][col] += (Rp[row] - Rm[row]) / (2 * h) / N;
-        }
-    }
-    const sv_linear *L = &s->d.lin;
-    double C[2][2] = {{L->C13, L->C14}, {L->C23, L->C24}}, worst = 0;
-    for (int i = 0; i < 2; i++)
-        for (int k = 0; k < 2; k++)
-            worst = fmax(worst, fabs(J[i][k] - C[i][k]) / fabs(C[i][k]));
-    return worst;
 }

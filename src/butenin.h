@@ -21,12 +21,13 @@
  * sv_solve returns 0, or -1 with err naming the degenerate quantity (a
  * vanishing determinant, a negative discriminant, a resonance, a
  * non-oscillatory mode) and its value.  No field of a successful solution is
- * NaN or infinite. */
+ * NaN or infinite: sv_solve checks every one (sv_solution_check_finite). */
 #ifndef SV_BUTENIN_H
 #define SV_BUTENIN_H
 
 #include "error.h"
 #include "params.h"
+#include "slew.h"
 
 #define SV_NFORCE 7 /* i = 3..9 */
 
@@ -82,14 +83,10 @@ typedef struct {
     sv_after a_lin;   /* after the slew, started from the linear (40); rates zero */
 } sv_solution;
 
-/* Averages of sin a, cos a, sin 2a, cos 2a: over the slew with a uniform
-   in [alpha0, alpha_f] (18), (19), or at alpha_f after it (20). */
-typedef struct {
-    double s, c, s2, c2;
-} sv_means;
-void sv_slew_means(const sv_case *c, int after, sv_means *m);
-
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err);
+/* Returns 0 if every coefficient of s is finite, else -1 with err naming the
+   phase; sv_solve ends with it, so a solved s is always finite. */
+int sv_solution_check_finite(const sv_solution *s, sv_error *err);
 
 /* Closed form (51) for theta <= Dtheta, (52) after: y = psi, psi', u, u'. */
 void sv_closed_form(const sv_solution *s, double theta, double y[4]);
@@ -115,19 +112,4 @@ void sv_fg_at(const sv_solution *s, double theta, const double x[5], double *f, 
 /* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
 void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
 
-
-
-/* Independent check of the forcing table (30)-(31): the exact equations
- * (12) (eq = 0) or (13) (eq = 1) at rest at psi0 (psi~ = u = 0), with alpha
- * linearised (29) and alpha', alpha'' of (28), minus sum D sin(omega theta +
- * gamma), maximised over the slew.  For (12) the term (1/4) k eps_l w^2
- * sin(alpha) cos(4 pi theta/Dtheta) that the paper drops (the cos^2 part of
- * alpha'^2) is added back, so both residuals are round-off. */
-double sv_forcing_residual(const sv_solution *s, int eq);
-
-/* Independent check of (27): the Jacobian of the exact (12)-(13) with
- * respect to (psi, u) at rest at (psi0, 0), by central differences, averaged
- * over alpha uniform on the slew (midpoint rule, 2000 points); returns the
- * largest relative difference from C13, C14, C23, C24. */
-double sv_stiffness_check(const sv_solution *s);
 #endif

@@ -455,7 +455,7 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     if (sv_case_read(o->pos[0], o->rad, c, &e))
         return fail(&e);
     sv_solve_opts so = {o->start};
-    if (sv_solve(c, &so, s, &e) || sv_solution_check_finite(s, &e)) {
+    if (sv_solve(c, &so, s, &e)) {
         fprintf(stderr, "slewvop: %s: %s\n", o->pos[0], e.msg);
         return 1;
     }

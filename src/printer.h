@@ -3,8 +3,8 @@
  *
  * Contract: printers only format; they never compute a coefficient (values
  * come from sv_solution and terms.h).  Numbers are printed with 4 decimals
- * in the paper format, 17 significant digits in JSON.  The caller has made
- * sure every value is finite (sv_solution_check_finite). */
+ * in the paper format, 17 significant digits in JSON.  Every value is finite:
+ * sv_solve guarantees it. */
 #ifndef SV_PRINTER_H
 #define SV_PRINTER_H
 
@@ -22,8 +22,5 @@ void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
 
 /* v in math mode with `digits` significant digits, the exponent as \times10^{n}. */
 void sv_tex_number(sv_buf *b, double v, int digits);
-
-/* Returns 0 if every printed coefficient is finite, else -1 with err. */
-int sv_solution_check_finite(const sv_solution *s, sv_error *err);
 
 #endif

@@ -6,7 +6,10 @@
  * (29): the linearised alpha ~ alpha0 + (Dalpha/Dtheta) theta used by the
  *       transformation of Section 4.
  * For theta >= Dtheta the beam is fixed: alpha = alpha_f, alpha' = alpha'' = 0.
- * Derivatives are with respect to the true anomaly theta. */
+ * Derivatives are with respect to the true anomaly theta.
+ * (18)-(20): averages of sin a, cos a, sin 2a, cos 2a with a uniform in
+ * [alpha0, alpha_f] during the slew, or at alpha_f after it (the same when
+ * |Delta alpha| < 1e-12: the value at alpha0). */
 #ifndef SV_SLEW_H
 #define SV_SLEW_H
 
@@ -18,5 +21,13 @@ typedef struct {
 
 void sv_slew_eval(const sv_case *c, double theta, sv_slew_state *s);   /* (16), (28) */
 double sv_slew_alpha_linear(const sv_case *c, double theta);          /* (29) */
+
+typedef struct {
+    double s, c, s2, c2; /* means of sin a, cos a, sin 2a, cos 2a */
+} sv_means;
+/* (18), (19) during the slew (after = 0); (20) after it (after = 1). */
+void sv_slew_means(const sv_case *c, int after, sv_means *m);
+/* The same averages of cos(2 psi0 + a) and cos 2(psi0 + a), as (27) uses. */
+void sv_slew_phase_means(const sv_case *c, int after, double psi0, double *A, double *B);
 
 #endif

@@ -1,7 +1,7 @@
 /* trace.c -- the teaching trace (see trace.h). */
 #include "trace.h"
 #include "compare.h"
-#include "eom.h"
+#include "selfcheck.h"
 #include "printer.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
@@ -220,13 +220,11 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
     val(&t, "gamma'_p*", "\\gamma'^*_p", a->dgamma_p); val(&t, "gamma'_v*", "\\gamma'^*_v", a->dgamma_v);
     check(&t, tex ? "$A'^*_p$, $A'^*_v$ (the paper: they vanish), larger of the two" : "A'*_p, A'*_v (the paper: they vanish), larger of the two",
           fmax(fabs(a->dA_p), fabs(a->dA_v)));
-    sv_model m;
-    sv_model_init(&m, c);
-    double pe, ue;
-    if (sv_eom_equilibrium(&m, a->lin.psi0, 0, &pe, &ue, err))
+    double eqd;
+    if (sv_equilibrium_check(s, &eqd, err))
         return -1;
     check(&t, tex ? "exact equilibrium of (14)-(15) minus $(\\psi_0^*+A_{13}^*, A_{23}^*)$, larger component" : "exact equilibrium of (14)-(15) minus (psi0* + A13*, A23*), larger component",
-          fmax(fabs(pe - a->lin.psi0 - a->A13), fabs(ue - a->A23)));
+          eqd);
     forms(&t, s, 1);
     return 0;
 }

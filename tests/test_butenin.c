@@ -5,6 +5,7 @@
 #include "check.h"
 #include "eom.h"
 #include "integrator.h"
+#include "selfcheck.h"
 #include <gsl/gsl_deriv.h>
 #include <stdlib.h>
 

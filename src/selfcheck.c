@@ -1,0 +1,69 @@
+/* selfcheck.c -- independent checks of the analytic side (see selfcheck.h). */
+#include "selfcheck.h"
+#include "eom.h"
+#include <gsl/gsl_math.h>
+
+double sv_forcing_residual(const sv_solution *s, int eq)
+{
+    const sv_case *c = &s->c;
+    sv_model m;
+    sv_model_init(&m, c);
+    const double w = c->dalpha / c->dtheta, Om = 2 * M_PI / c->dtheta;
+    double worst = 0;
+    for (int j = 0; j <= 200; j++) {
+        double th = c->dtheta * j / 200;
+        sv_slew_state st;
+        sv_slew_eval(c, th, &st);
+        double a = sv_slew_alpha_linear(c, th);
+        double y[4] = {s->d.lin.psi0, 0, 0, 0}, M[2][2], R[2];
+        sv_eom_slew_parts(&m, a, st.da, st.dda, y, M, R);
+        double sum = 0;
+        for (int i = 0; i < SV_NFORCE; i++)
+            sum += (eq ? s->d.f[i].D2 : s->d.f[i].D1) * sin(s->d.f[i].omega * th + s->d.f[i].gamma);
+        double r = sum + R[eq];
+        if (eq == 0)
+            r += 0.25 * s->k.k * c->eps_l * w * w * sin(a) * cos(2 * Om * th);
+        worst = fmax(worst, fabs(r));
+    }
+    return worst;
+}
+
+double sv_stiffness_check(const sv_solution *s)
+{
+    const sv_case *c = &s->c;
+    sv_model m;
+    sv_model_init(&m, c);
+    const int N = 2000;
+    double J[2][2] = {{0, 0}, {0, 0}};
+    for (int j = 0; j < N; j++) {
+        double a = fabs(c->dalpha) > 1e-12 ? c->alpha0 + c->dalpha * (j + 0.5) / N : c->alpha0;
+        for (int col = 0; col < 2; col++) {
+            double h = 1e-6, yp[4] = {s->d.lin.psi0, 0, 0, 0}, ym[4] = {s->d.lin.psi0, 0, 0, 0};
+            yp[2 * col] += h;
+            ym[2 * col] -= h;
+            double M[2][2], Rp[2], Rm[2];
+            sv_eom_slew_parts(&m, a, 0, 0, yp, M, Rp);
+            sv_eom_slew_parts(&m, a, 0, 0, ym, M, Rm);
+            for (int row = 0; row < 2; row++)
+                J[row][col] += (Rp[row] - Rm[row]) / (2 * h) / N;
+        }
+    }
+    const sv_linear *L = &s->d.lin;
+    double C[2][2] = {{L->C13, L->C14}, {L->C23, L->C24}}, worst = 0;
+    for (int i = 0; i < 2; i++)
+        for (int k = 0; k < 2; k++)
+            worst = fmax(worst, fabs(J[i][k] - C[i][k]) / fabs(C[i][k]));
+    return worst;
+}
+
+int sv_equilibrium_check(const sv_solution *s, double *diff, sv_error *err)
+{
+    const sv_after *a = &s->a;
+    sv_model m;
+    sv_model_init(&m, &s->c);
+    double pe, ue;
+    if (sv_eom_equilibrium(&m, a->lin.psi0, 0, &pe, &ue, err))
+        return -1;
+    *diff = fmax(fabs(pe - a->lin.psi0 - a->A13), fabs(ue - a->A23));
+    return 0;
+}
