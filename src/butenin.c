@@ -109,32 +109,83 @@ static void forcing_table(const sv_case *c, const sv_consts *K, double psi0, sv_
     memcpy(f, t, sizeof t);
 }
 
-/* ---------- the linear solution (40) and its derivatives ---------- */
+/* ---------- the one evaluator of the closed forms (40), (51), (52) ---------- */
 
 typedef struct {
-    double p, dp, ddp, u, du, ddu; /* psi~, psi~', psi~'', u, u', u'' */
+    double p, dp, ddp, u, du, ddu; /* psi, psi', psi'', u, u', u'' */
 } lin_state;
 
-/* (40) with amplitudes ap, av and phases taup, tauv already formed. */
-static void modal_sum(const sv_linear *L, double ap, double taup, double av, double tauv, lin_state *s)
+/* A free mode: amplitude A + dA theta, phase w theta + g. */
+typedef struct {
+    double A, dA, w, g;
+} mode_term;
+
+/* A closed form:
+ *   psi = c_psi + P_p + alpha_p P_v + sum_i A1i sin(omega_i theta + gamma_i)
+ *   u   = c_u + alpha_v P_p + P_v   + sum_i A2i sin(omega_i theta + gamma_i)
+ *   P_m = (A_m + A'_m theta) sin(w_m theta + g_m).
+ * (40): A' = 0, w = omega; (51): A', w = omega + gamma' of (50); (52): no
+ * forcing, constants psi0* + A13*, A23*.  c_psi = 0 gives psi~. */
+typedef struct {
+    const sv_linear *L;     /* alpha_p, alpha_v */
+    double c_psi, c_u;
+    mode_term m[2];         /* pitch, vibration */
+    const sv_forcing *f;    /* SV_NFORCE forced terms, or NULL */
+} closed_form;
+
+/* The closed form and its theta-derivatives at theta.  velocity = 1:
+ * Butenin's velocity form (A' and gamma' frozen: the derivatives of the
+ * free modes with the linear omega_p, omega_v of L); else the full
+ * derivatives. */
+static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
 {
-    double sp = sin(taup), cp = cos(taup), sv = sin(tauv), cv = cos(tauv);
-    double wp = L->omega_p, wv = L->omega_v;
-    s->p = ap * sp + L->alpha_p * av * sv;
-    s->dp = ap * wp * cp + L->alpha_p * av * wv * cv;
-    s->ddp = -ap * wp * wp * sp - L->alpha_p * av * wv * wv * sv;
-    s->u = L->alpha_v * ap * sp + av * sv;
-    s->du = L->alpha_v * ap * wp * cp + av * wv * cv;
-    s->ddu = -L->alpha_v * ap * wp * wp * sp - av * wv * wv * sv;
+    const sv_linear *L = F->L;
+    double P[2], dP[2], ddP[2];
+    for (int k = 0; k < 2; k++) {
+        const mode_term *m = &F->m[k];
+        double A = m->dA * th + m->A, tau = m->w * th + m->g, sn = sin(tau), cs = cos(tau);
+        double w = velocity ? (k ? L->omega_v : L->omega_p) : m->w;
+        P[k] = A * sn;
+        dP[k] = velocity ? A * w * cs : m->dA * sn + A * w * cs;
+        ddP[k] = velocity ? -(A * w * w * sn) : 2 * m->dA * w * cs - A * w * w * sn;
+    }
+    x->p = F->c_psi + P[0] + L->alpha_p * P[1];
+    x->dp = dP[0] + L->alpha_p * dP[1];
+    x->ddp = ddP[0] + L->alpha_p * ddP[1];
+    x->u = F->c_u + L->alpha_v * P[0] + P[1];
+    x->du = L->alpha_v * dP[0] + dP[1];
+    x->ddu = L->alpha_v * ddP[0] + ddP[1];
+    if (!F->f)
+        return;
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &F->f[i];
+        double ph = f->omega * th + f->gamma, sn = sin(ph), cs = cos(ph), w = f->omega;
+        x->p += f->A1 * sn;  x->dp += f->A1 * w * cs;  x->ddp -= f->A1 * w * w * sn;
+        x->u += f->A2 * sn;  x->du += f->A2 * w * cs;  x->ddu -= f->A2 * w * w * sn;
+    }
 }
 
-static void add_forced(const sv_forcing f[SV_NFORCE], double th, lin_state *s)
+/* During the slew: (51) (corrected = 1) or (40) (corrected = 0), psi~ (c_psi
+ * = 0) or the total pitch (c_psi = psi0). */
+static closed_form form_during(const sv_during *d, int corrected, double c_psi)
 {
-    for (int i = 0; i < SV_NFORCE; i++) {
-        double ph = f[i].omega * th + f[i].gamma, sn = sin(ph), cs = cos(ph), w = f[i].omega;
-        s->p += f[i].A1 * sn;  s->dp += f[i].A1 * w * cs;  s->ddp -= f[i].A1 * w * w * sn;
-        s->u += f[i].A2 * sn;  s->du += f[i].A2 * w * cs;  s->ddu -= f[i].A2 * w * w * sn;
-    }
+    const sv_linear *L = &d->lin;
+    double dAp = corrected ? d->dA_p : 0, dgp = corrected ? d->dgamma_p : 0;
+    double dAv = corrected ? d->dA_v : 0, dgv = corrected ? d->dgamma_v : 0;
+    closed_form F = {L, c_psi, 0.0,
+                     {{d->A_p0, dAp, L->omega_p + dgp, d->gamma_p0}, {d->A_v0, dAv, L->omega_v + dgv, d->gamma_v0}},
+                     d->f};
+    return F;
+}
+
+/* After the slew: (52) in absolute theta. */
+static closed_form form_after(const sv_after *A)
+{
+    const sv_linear *L = &A->lin;
+    closed_form F = {L, L->psi0 + A->A13, A->A23,
+                     {{A->A_p, 0.0, L->omega_p + A->dgamma_p, A->gamma_p}, {A->A_v, 0.0, L->omega_v + A->dgamma_v, A->gamma_v}},
+                     NULL};
+    return F;
 }
 
 /* Invert (40) at one theta: given the free part x = psi~ - forced, y = u -
@@ -157,8 +208,9 @@ static int invert_modes(const sv_linear *L, double x, double y, double xd, doubl
 int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,
                           double *Ap, double *gp, double *Av, double *gv, sv_error *err)
 {
-    lin_state fz = {0, 0, 0, 0, 0, 0};
-    add_forced(f, 0.0, &fz);
+    closed_form F = {L, 0.0, 0.0, {{0, 0, 0, 0}, {0, 0, 0, 0}}, f}; /* the forced part alone */
+    lin_state fz;
+    form_eval(&F, 0.0, 1, &fz);
     return invert_modes(L, c->psi_init - L->psi0 - fz.p, c->u_init - fz.u, c->dpsi_init - fz.dp,
                         c->du_init - fz.du, Ap, gp, Av, gv, err);
 }
@@ -199,9 +251,9 @@ void sv_fg_at(const sv_solution *s, double th, const double x[5], double *f, dou
 void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
 {
     const sv_during *d = &s->d;
+    closed_form F = form_during(d, 0, 0.0);     /* psi~ of (40) */
     lin_state x;
-    modal_sum(&d->lin, d->A_p0, d->lin.omega_p * th + d->gamma_p0, d->A_v0, d->lin.omega_v * th + d->gamma_v0, &x);
-    add_forced(d->f, th, &x);
+    form_eval(&F, th, 1, &x);
     sv_slew_state st;
     sv_slew_eval(&s->c, th, &st);
     /* alpha linearised as in (29); alpha', alpha'' from (28) */
@@ -270,10 +322,10 @@ static void fg_after(const sv_solution *s, const sv_after *A, double t1, double 
     const sv_linear *L = &A->lin;
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
     const double dJ = c->J02 - c->J01, kb = b1 / (1 + e), af = sv_alpha_f(c), ps = L->psi0;
+    /* psi~ = psi - psi0*, u of (52) at the free phases t1, t2 */
+    closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, t1}, {A->A_v, 0.0, L->omega_v, t2}}, NULL};
     lin_state x;
-    modal_sum(L, A->A_p, t1, A->A_v, t2, &x);
-    x.p += A->A13;
-    x.u += A->A23;
+    form_eval(&F, 0.0, 1, &x);
     double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
     double V = k * el * b1 * s1 + e * el * el * e4 * sA;
     double U = k * el * b1 * c1 + e * el * el * e4 * cA;
@@ -432,11 +484,9 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
     double st[4], stl[4];
     sv_closed_form(s, c->dtheta, st);
     if (s->opts.state == SV_STATE_VELOCITY) {
-        const double th = c->dtheta;
+        closed_form F = form_during(d, 1, d->lin.psi0);
         lin_state x;
-        modal_sum(&d->lin, d->A_p0 + d->dA_p * th, (d->lin.omega_p + d->dgamma_p) * th + d->gamma_p0,
-                  d->A_v0 + d->dA_v * th, (d->lin.omega_v + d->dgamma_v) * th + d->gamma_v0, &x);
-        add_forced(d->f, th, &x);
+        form_eval(&F, c->dtheta, 1, &x);
         st[1] = x.dp;
         st[3] = x.du;
     }
@@ -450,57 +500,25 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
 
 /* ---------- evaluation of the closed forms ---------- */
 
-static void eval_during(const sv_during *d, double th, int corrected, double y[4])
+static void state4(const lin_state *x, double y[4])
 {
-    const sv_linear *L = &d->lin;
-    double dAp = corrected ? d->dA_p : 0, dgp = corrected ? d->dgamma_p : 0;
-    double dAv = corrected ? d->dA_v : 0, dgv = corrected ? d->dgamma_v : 0;
-    double Ap = dAp * th + d->A_p0, Av = dAv * th + d->A_v0;
-    double wp = L->omega_p + dgp, wv = L->omega_v + dgv;
-    double tp = wp * th + d->gamma_p0, tv = wv * th + d->gamma_v0;
-    /* (51): full theta-derivative, including A' and gamma' */
-    double Pp = Ap * sin(tp), dPp = dAp * sin(tp) + Ap * wp * cos(tp);
-    double Pv = Av * sin(tv), dPv = dAv * sin(tv) + Av * wv * cos(tv);
-    y[0] = L->psi0 + Pp + L->alpha_p * Pv;
-    y[1] = dPp + L->alpha_p * dPv;
-    y[2] = L->alpha_v * Pp + Pv;
-    y[3] = L->alpha_v * dPp + dPv;
-    for (int i = 0; i < SV_NFORCE; i++) {
-        double ph = d->f[i].omega * th + d->f[i].gamma;
-        y[0] += d->f[i].A1 * sin(ph);
-        y[1] += d->f[i].A1 * d->f[i].omega * cos(ph);
-        y[2] += d->f[i].A2 * sin(ph);
-        y[3] += d->f[i].A2 * d->f[i].omega * cos(ph);
-    }
-}
-
-static void eval_after(const sv_after *A, double th, double y[4])
-{
-    const sv_linear *L = &A->lin;
-    double wp = L->omega_p + A->dgamma_p, wv = L->omega_v + A->dgamma_v;
-    double tp = wp * th + A->gamma_p, tv = wv * th + A->gamma_v;
-    double Pp = A->A_p * sin(tp), dPp = A->A_p * wp * cos(tp);
-    double Pv = A->A_v * sin(tv), dPv = A->A_v * wv * cos(tv);
-    y[0] = L->psi0 + A->A13 + Pp + L->alpha_p * Pv;     /* (52) */
-    y[1] = dPp + L->alpha_p * dPv;
-    y[2] = A->A23 + L->alpha_v * Pp + Pv;
-    y[3] = L->alpha_v * dPp + dPv;
+    y[0] = x->p; y[1] = x->dp; y[2] = x->u; y[3] = x->du;
 }
 
 void sv_closed_form(const sv_solution *s, double th, double y[4])
 {
-    if (th <= s->c.dtheta)
-        eval_during(&s->d, th, 1, y);
-    else
-        eval_after(&s->a, th, y);
+    closed_form F = th <= s->c.dtheta ? form_during(&s->d, 1, s->d.lin.psi0) : form_after(&s->a);
+    lin_state x;
+    form_eval(&F, th, 0, &x);
+    state4(&x, y);
 }
 
 void sv_linear_form(const sv_solution *s, double th, double y[4])
 {
-    if (th <= s->c.dtheta)
-        eval_during(&s->d, th, 0, y);
-    else
-        eval_after(&s->a_lin, th, y);
+    closed_form F = th <= s->c.dtheta ? form_during(&s->d, 0, s->d.lin.psi0) : form_after(&s->a_lin);
+    lin_state x;
+    form_eval(&F, th, 0, &x);
+    state4(&x, y);
 }
 
 double sv_const_psi_during(const sv_solution *s)

@@ -25,3 +25,12 @@ done
 if defines butenin sv_solution_check_finite && ! calls cli '^sv_solution_check_finite$'; then
     ok "finiteness is enforced inside the solver (butenin.o), not by the CLI" "issue 9 rooms"
 else bad "finiteness inside the solver" "issue 9 rooms" "sv_solution_check_finite not in butenin.o or still called by cli.o"; fi
+
+# One evaluator of the closed forms (40), (51), (52): form_eval in butenin.c
+# serves the printed closed form, the linear solution, f and g on (40), f*
+# and g* on (52), the initial amplitudes and the velocity-form start state.
+B=$(dirname "$0")/../src/butenin.c
+n=$(grep -c 'form_eval(' "$B")
+if ! grep -q 'modal_sum\|add_forced\|eval_during\|eval_after' "$B" && [ "$n" -ge 7 ]; then
+    ok "one evaluator of the closed forms (form_eval, $((n - 1)) calls)" "issue 9 rooms"
+else bad "one evaluator of the closed forms" "issue 9 rooms" "form_eval appears $n times; old evaluators: $(grep -o 'modal_sum\|add_forced\|eval_during\|eval_after' "$B" | sort -u | tr '\n' ' ')"; fi
