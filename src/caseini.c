@@ -1,5 +1,6 @@
 /* caseini.c -- strict INI reader for case files (see caseini.h). */
 #include "caseini.h"
+#include "casekeys.h"
 #include "textfile.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
@@ -7,38 +8,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef enum { U_NONE, U_ANGLE } unit_kind;
-
+/* What the reader learned about one key of sv_case_keys[]. */
 typedef struct {
-    const char *section, *key;
-    unit_kind unit;
     int line;      /* where it was set; 0 = not set */
     double value;  /* in the file's unit */
     int is_deg;
 } field;
-
-enum { F_EPS, F_EPSL, F_RV, F_J01, F_J02, F_J03, F_A0, F_DA, F_DT,
-       F_PSI, F_DPSI, F_U, F_DU, F_N };
-
-static void fields_init(field f[F_N])
-{
-    static const field init[F_N] = {
-        {"spacecraft", "epsilon", U_NONE, 0, 0, 0},
-        {"spacecraft", "length_ratio", U_NONE, 0, 0, 0},
-        {"spacecraft", "r_v", U_NONE, 0, 0, 0},
-        {"spacecraft", "J01", U_NONE, 0, 0, 0},
-        {"spacecraft", "J02", U_NONE, 0, 0, 0},
-        {"spacecraft", "J03", U_NONE, 0, 0, 0},
-        {"slew", "alpha0", U_ANGLE, 0, 0, 0},
-        {"slew", "delta_alpha", U_ANGLE, 0, 0, 0},
-        {"slew", "delta_theta", U_ANGLE, 0, 0, 0},
-        {"initial", "psi", U_ANGLE, 0, 0, 0},
-        {"initial", "dpsi", U_NONE, 0, 0, 0},
-        {"initial", "u", U_NONE, 0, 0, 0},
-        {"initial", "du", U_NONE, 0, 0, 0},
-    };
-    memcpy(f, init, sizeof init);
-}
 
 static const char *sections[] = {"case", "spacecraft", "slew", "initial"};
 
@@ -53,87 +28,64 @@ static char *trim(char *s)
 }
 
 /* Parse "NUMBER [UNIT]".  Returns 0 or -1 with err. */
-static int parse_value(const char *name, int line, field *f, const char *v, sv_error *err)
+static int parse_value(const char *name, int line, const sv_case_key *k, field *f, const char *v, sv_error *err)
 {
     const char *p = v;
     if (!(*p == '+' || *p == '-' || *p == '.' || (*p >= '0' && *p <= '9')))
-        return sv_fail(err, name, line, f->key, "'%s' is not a number", v);
+        return sv_fail(err, name, line, k->name, "'%s' is not a number", v);
     if ((p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) ||
         ((p[0] == '+' || p[0] == '-') && p[1] == '0' && (p[2] == 'x' || p[2] == 'X')))
-        return sv_fail(err, name, line, f->key, "'%s': hexadecimal numbers are not accepted", v);
+        return sv_fail(err, name, line, k->name, "'%s': hexadecimal numbers are not accepted", v);
     char *end;
     errno = 0;
     double x = strtod(p, &end);
     if (end == p)
-        return sv_fail(err, name, line, f->key, "'%s' is not a number", v);
+        return sv_fail(err, name, line, k->name, "'%s' is not a number", v);
     if (errno == ERANGE || !gsl_finite(x))
-        return sv_fail(err, name, line, f->key, "'%s' is not a finite number in range", v);
+        return sv_fail(err, name, line, k->name, "'%s' is not a finite number in range", v);
     while (*end == ' ' || *end == '\t')
         end++;
-    if (f->unit == U_ANGLE) {
+    if (k->unit == SV_UNIT_ANGLE) {
         if (*end == '\0')
-            return sv_fail(err, name, line, f->key, "missing unit: write '%s deg' or '%s rad'", v, v);
+            return sv_fail(err, name, line, k->name, "missing unit: write '%s deg' or '%s rad'", v, v);
         if (strcmp(end, "deg") == 0)
             f->is_deg = 1;
         else if (strcmp(end, "rad") == 0)
             f->is_deg = 0;
         else
-            return sv_fail(err, name, line, f->key, "unknown unit '%s' (expected deg or rad)", end);
+            return sv_fail(err, name, line, k->name, "unknown unit '%s' (expected deg or rad)", end);
     } else if (*end != '\0') {
-        return sv_fail(err, name, line, f->key, "unexpected text '%s' after the number", end);
+        return sv_fail(err, name, line, k->name, "unexpected text '%s' after the number", end);
     }
     f->value = x;
     return 0;
 }
 
-/* The physical ranges; on failure sets *key and why, returns -1. */
-static int check_ranges(const sv_case *c, const char **key, char *why, size_t whylen)
+/* The physical ranges of sv_case_keys[]; on failure sets *key and why, returns -1. */
+static int check_ranges(const sv_case *c, const sv_case_key **key, char *why, size_t whylen)
 {
-    struct { const char *key; double v; double lo, hi; int lo_open; } r[] = {
-        {"epsilon", c->eps, 0.0, 1.0, 1},
-        {"length_ratio", c->eps_l, 0.0, 100.0, 1},
-        {"r_v", c->r_v, 0.0, 1e4, 1},
-        {"J01", c->J01, 0.0, 1e6, 1},
-        {"J02", c->J02, 0.0, 1e6, 1},
-        {"J03", c->J03, 0.0, 1e6, 1},
-        {"alpha0", c->alpha0, -2 * M_PI, 2 * M_PI, 0},
-        {"delta_alpha", c->dalpha, -2 * M_PI, 2 * M_PI, 0},
-        {"delta_theta", c->dtheta, 0.0, 2 * M_PI, 1},
-        {"psi", c->psi_init, -M_PI / 2, M_PI / 2, 0},
-        {"dpsi", c->dpsi_init, -100.0, 100.0, 0},
-        {"u", c->u_init, -1.0, 1.0, 0},
-        {"du", c->du_init, -1000.0, 1000.0, 0},
-    };
-    for (size_t i = 0; i < sizeof r / sizeof r[0]; i++) {
-        int bad = r[i].lo_open ? !(r[i].v > r[i].lo) : !(r[i].v >= r[i].lo);
-        bad = bad || !(r[i].v <= r[i].hi);
-        if (bad) {
-            *key = r[i].key;
-            snprintf(why, whylen, "value %.6g out of range %s%.6g, %.6g]%s", r[i].v,
-                     r[i].lo_open ? "(" : "[", r[i].lo, r[i].hi,
-                     (strcmp(r[i].key, "alpha0") == 0 || strcmp(r[i].key, "delta_alpha") == 0 ||
-                      strcmp(r[i].key, "delta_theta") == 0 || strcmp(r[i].key, "psi") == 0)
-                         ? " rad" : "");
+    for (int i = 0; i < SV_NCASEKEYS; i++)
+        if (sv_case_key_check(&sv_case_keys[i], sv_case_key_get(c, &sv_case_keys[i]), why, whylen)) {
+            *key = &sv_case_keys[i];
             return -1;
         }
-    }
     return 0;
 }
 
 int sv_case_validate(const char *name, const sv_case *c, sv_error *err)
 {
-    const char *key;
+    const sv_case_key *key;
     char why[200];
     if (check_ranges(c, &key, why, sizeof why))
-        return sv_fail(err, name, 0, key, "%s", why);
+        return sv_fail(err, name, 0, key->name, "%s", why);
     return 0;
 }
 
 int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mode mode,
                   sv_case *c, sv_error *err)
 {
-    field f[F_N];
-    fields_init(f);
+    field f[SV_NCASEKEYS];
+    memset(f, 0, sizeof f);
     memset(c, 0, sizeof *c);
     int sec = -1, sec_line[4] = {0, 0, 0, 0}, title_line = 0;
     int lineno = 0;
@@ -205,47 +157,33 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             snprintf(c->title, sizeof c->title, "%s", val);
             continue;
         }
-        int idx = -1;
-        for (int i = 0; i < F_N; i++)
-            if (strcmp(f[i].section, sections[sec]) == 0 && strcmp(f[i].key, key) == 0)
-                idx = i;
-        if (idx < 0)
+        const sv_case_key *k = sv_case_key_find(key);
+        if (!k || strcmp(k->section, sections[sec]) != 0)
             return sv_fail(err, name, lineno, key, "unknown key in [%s]", sections[sec]);
-        if (f[idx].line)
-            return sv_fail(err, name, lineno, key, "duplicate key (first at line %d)", f[idx].line);
-        f[idx].line = lineno;
-        if (parse_value(name, lineno, &f[idx], val, err))
+        field *fk = &f[k - sv_case_keys];
+        if (fk->line)
+            return sv_fail(err, name, lineno, key, "duplicate key (first at line %d)", fk->line);
+        fk->line = lineno;
+        if (parse_value(name, lineno, k, fk, val, err))
             return -1;
     }
-    for (int i = 0; i < F_N; i++) {
+    for (int i = 0; i < SV_NCASEKEYS; i++) {
+        const sv_case_key *k = &sv_case_keys[i];
         if (!f[i].line) {
             int sl = 0;
             for (int s2 = 0; s2 < 4; s2++)
-                if (strcmp(sections[s2], f[i].section) == 0)
+                if (strcmp(sections[s2], k->section) == 0)
                     sl = sec_line[s2];
-            return sv_fail(err, name, sl ? sl : (lineno ? lineno : 1), f[i].key, "missing required key in [%s]", f[i].section);
+            return sv_fail(err, name, sl ? sl : (lineno ? lineno : 1), k->name, "missing required key in [%s]", k->section);
         }
     }
-    double v[F_N];
-    for (int i = 0; i < F_N; i++)
-        v[i] = (f[i].unit == U_ANGLE && f[i].is_deg) ? sv_deg_to_rad(f[i].value, mode) : f[i].value;
-    c->eps = v[F_EPS]; c->eps_l = v[F_EPSL]; c->r_v = v[F_RV];
-    c->J01 = v[F_J01]; c->J02 = v[F_J02]; c->J03 = v[F_J03];
-    c->alpha0 = v[F_A0]; c->dalpha = v[F_DA]; c->dtheta = v[F_DT];
-    c->psi_init = v[F_PSI]; c->dpsi_init = v[F_DPSI]; c->u_init = v[F_U]; c->du_init = v[F_DU];
-    c->alpha0_deg = f[F_A0].is_deg ? f[F_A0].value : f[F_A0].value * 180.0 / M_PI;
-    c->dalpha_deg = f[F_DA].is_deg ? f[F_DA].value : f[F_DA].value * 180.0 / M_PI;
-    c->dtheta_deg = f[F_DT].is_deg ? f[F_DT].value : f[F_DT].value * 180.0 / M_PI;
+    for (int i = 0; i < SV_NCASEKEYS; i++)
+        sv_case_key_set(c, &sv_case_keys[i], f[i].value, f[i].is_deg, mode);
     /* range checks, with the line of the offending key */
-    const char *bad;
+    const sv_case_key *bad;
     char why[200];
-    if (check_ranges(c, &bad, why, sizeof why)) {
-        int bl = 0;
-        for (int i = 0; i < F_N; i++)
-            if (strcmp(f[i].key, bad) == 0)
-                bl = f[i].line;
-        return sv_fail(err, name, bl, bad, "%s", why);
-    }
+    if (check_ranges(c, &bad, why, sizeof why))
+        return sv_fail(err, name, f[bad - sv_case_keys].line, bad->name, "%s", why);
     return 0;
 }
 

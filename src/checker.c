@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L
 /* checker.c -- printed versus computed (see checker.h). */
 #include "checker.h"
+#include "casekeys.h"
 #include "terms.h"
 #include <errno.h>
 #include <fnmatch.h>
@@ -146,19 +147,11 @@ int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, cons
     /* the printed case header against the case file */
     for (int i = 0; i < p->nhdr; i++) {
         const sv_phdr *h = &p->hdr[i];
-        double v;
         const char *k = h->key;
-        if (strcmp(k, "epsilon") == 0) v = c->eps;
-        else if (strcmp(k, "length_ratio") == 0) v = c->eps_l;
-        else if (strcmp(k, "r_v") == 0) v = c->r_v;
-        else if (strcmp(k, "delta_theta") == 0) v = h->is_deg ? c->dtheta_deg : c->dtheta;
-        else if (strcmp(k, "delta_alpha") == 0) v = h->is_deg ? c->dalpha_deg : c->dalpha;
-        else if (strcmp(k, "alpha0") == 0) v = h->is_deg ? c->alpha0_deg : c->alpha0;
-        else if (strcmp(k, "psi") == 0) v = h->is_deg ? c->psi_init * 180 / M_PI : c->psi_init;
-        else if (strcmp(k, "dpsi") == 0) v = c->dpsi_init;
-        else if (strcmp(k, "u") == 0) v = c->u_init;
-        else if (strcmp(k, "du") == 0) v = c->du_init;
-        else return sv_fail(err, NULL, h->line, k, "unknown header key");
+        const sv_case_key *ck = sv_case_key_find(k);
+        if (!ck)
+            return sv_fail(err, NULL, h->line, k, "unknown header key");
+        double v = ck->unit == SV_UNIT_ANGLE && h->is_deg ? sv_case_key_get_deg(c, ck) : sv_case_key_get(c, ck);
         char nm[48];
         snprintf(nm, sizeof nm, "header.%s", k);
         add_row(o, L, tag, nm, &h->val, v, h->line);

@@ -1,5 +1,6 @@
 /* printer.c -- paper format, JSON and LaTeX output of a solution. */
 #include "printer.h"
+#include "casekeys.h"
 #include "terms.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
@@ -161,11 +162,8 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
     sv_buf_puts(b, "{\n  \"title\": ");
     jstr(b, c->title);
     sv_buf_printf(b, ",\n  \"radians\": \"%s\",\n  \"inputs\": {", mode == SV_RAD_PAPER ? "paper" : "exact");
-    jnum(b, "epsilon", c->eps, 1); jnum(b, "length_ratio", c->eps_l, 1); jnum(b, "r_v", c->r_v, 1);
-    jnum(b, "J01", c->J01, 1); jnum(b, "J02", c->J02, 1); jnum(b, "J03", c->J03, 1);
-    jnum(b, "alpha0", c->alpha0, 1); jnum(b, "delta_alpha", c->dalpha, 1); jnum(b, "delta_theta", c->dtheta, 1);
-    jnum(b, "psi", c->psi_init, 1); jnum(b, "dpsi", c->dpsi_init, 1); jnum(b, "u", c->u_init, 1);
-    jnum(b, "du", c->du_init, 1);
+    for (int i = 0; i < SV_NCASEKEYS; i++)
+        jnum(b, sv_case_keys[i].name, sv_case_key_get(c, &sv_case_keys[i]), 1);
     jnum(b, "beta1", s->k.beta1, 1); jnum(b, "beta2", s->k.beta2, 1); jnum(b, "eps3", s->k.eps3, 1);
     jnum(b, "eps4", s->k.eps4, 0);
     sv_buf_puts(b, "},\n  \"during\": {");

@@ -3,6 +3,7 @@
 #include "sweep.h"
 #include "butenin.h"
 #include "caseini.h"
+#include "casekeys.h"
 #include "compare.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
@@ -10,11 +11,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static const struct { const char *key; int angle; } KEYS[] = {
-    {"epsilon", 0}, {"length_ratio", 0}, {"r_v", 0}, {"J01", 0}, {"J02", 0}, {"J03", 0},
-    {"alpha0", 1}, {"delta_alpha", 1}, {"delta_theta", 1}, {"psi", 1}, {"dpsi", 0}, {"u", 0}, {"du", 0},
-};
 
 /* "NUMBER[deg|rad]" */
 static int parse_val(const char *s, const char *end, int angle, double *v, int *is_deg, const char *spec, sv_error *err)
@@ -50,13 +46,10 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err)
     if (!eq || eq == spec || (size_t)(eq - spec) >= sizeof v->key)
         return sv_fail(err, NULL, 0, "--vary", "'%s' is not KEY=FROM:TO:N", spec);
     memcpy(v->key, spec, (size_t)(eq - spec));
-    int k = -1;
-    for (size_t i = 0; i < sizeof KEYS / sizeof KEYS[0]; i++)
-        if (strcmp(KEYS[i].key, v->key) == 0)
-            k = (int)i;
-    if (k < 0)
+    const sv_case_key *k = sv_case_key_find(v->key);
+    if (!k)
         return sv_fail(err, NULL, 0, "--vary", "unknown key '%s' (a case-file key such as delta_theta, r_v, length_ratio, delta_alpha)", v->key);
-    v->angle = KEYS[k].angle;
+    v->angle = k->unit == SV_UNIT_ANGLE;
     const char *c1 = strchr(eq + 1, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
     if (!c1 || !c2 || strchr(c2 + 1, ':'))
         return sv_fail(err, NULL, 0, "--vary", "'%s' is not KEY=FROM:TO:N", spec);
@@ -77,22 +70,10 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err)
 
 int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mode mode, sv_error *err)
 {
-    double r = is_deg ? sv_deg_to_rad(x, mode) : x;
-    double deg = is_deg ? x : x * 180 / M_PI;
-    if (strcmp(key, "epsilon") == 0) c->eps = x;
-    else if (strcmp(key, "length_ratio") == 0) c->eps_l = x;
-    else if (strcmp(key, "r_v") == 0) c->r_v = x;
-    else if (strcmp(key, "J01") == 0) c->J01 = x;
-    else if (strcmp(key, "J02") == 0) c->J02 = x;
-    else if (strcmp(key, "J03") == 0) c->J03 = x;
-    else if (strcmp(key, "alpha0") == 0) { c->alpha0 = r; c->alpha0_deg = deg; }
-    else if (strcmp(key, "delta_alpha") == 0) { c->dalpha = r; c->dalpha_deg = deg; }
-    else if (strcmp(key, "delta_theta") == 0) { c->dtheta = r; c->dtheta_deg = deg; }
-    else if (strcmp(key, "psi") == 0) c->psi_init = r;
-    else if (strcmp(key, "dpsi") == 0) c->dpsi_init = x;
-    else if (strcmp(key, "u") == 0) c->u_init = x;
-    else if (strcmp(key, "du") == 0) c->du_init = x;
-    else return sv_fail(err, NULL, 0, key, "not a case value");
+    const sv_case_key *k = sv_case_key_find(key);
+    if (!k)
+        return sv_fail(err, NULL, 0, key, "not a case value");
+    sv_case_key_set(c, k, x, is_deg, mode);
     return 0;
 }
 

@@ -1,0 +1,59 @@
+/* casekeys.c -- the table of case-file keys (see casekeys.h). */
+#include "casekeys.h"
+#include <gsl/gsl_math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define F(x) offsetof(sv_case, x)
+
+const sv_case_key sv_case_keys[SV_NCASEKEYS] = {
+    {"epsilon", "spacecraft", SV_UNIT_NONE, F(eps), SV_NO_DEG, 0.0, 1.0, 1},
+    {"length_ratio", "spacecraft", SV_UNIT_NONE, F(eps_l), SV_NO_DEG, 0.0, 100.0, 1},
+    {"r_v", "spacecraft", SV_UNIT_NONE, F(r_v), SV_NO_DEG, 0.0, 1e4, 1},
+    {"J01", "spacecraft", SV_UNIT_NONE, F(J01), SV_NO_DEG, 0.0, 1e6, 1},
+    {"J02", "spacecraft", SV_UNIT_NONE, F(J02), SV_NO_DEG, 0.0, 1e6, 1},
+    {"J03", "spacecraft", SV_UNIT_NONE, F(J03), SV_NO_DEG, 0.0, 1e6, 1},
+    {"alpha0", "slew", SV_UNIT_ANGLE, F(alpha0), F(alpha0_deg), -2 * M_PI, 2 * M_PI, 0},
+    {"delta_alpha", "slew", SV_UNIT_ANGLE, F(dalpha), F(dalpha_deg), -2 * M_PI, 2 * M_PI, 0},
+    {"delta_theta", "slew", SV_UNIT_ANGLE, F(dtheta), F(dtheta_deg), 0.0, 2 * M_PI, 1},
+    {"psi", "initial", SV_UNIT_ANGLE, F(psi_init), SV_NO_DEG, -M_PI / 2, M_PI / 2, 0},
+    {"dpsi", "initial", SV_UNIT_NONE, F(dpsi_init), SV_NO_DEG, -100.0, 100.0, 0},
+    {"u", "initial", SV_UNIT_NONE, F(u_init), SV_NO_DEG, -1.0, 1.0, 0},
+    {"du", "initial", SV_UNIT_NONE, F(du_init), SV_NO_DEG, -1000.0, 1000.0, 0},
+};
+
+const sv_case_key *sv_case_key_find(const char *name)
+{
+    for (int i = 0; i < SV_NCASEKEYS; i++)
+        if (strcmp(sv_case_keys[i].name, name) == 0)
+            return &sv_case_keys[i];
+    return NULL;
+}
+
+static double *slot(sv_case *c, size_t off) { return (double *)((char *)c + off); }
+static double cslot(const sv_case *c, size_t off) { return *(const double *)((const char *)c + off); }
+
+double sv_case_key_get(const sv_case *c, const sv_case_key *k) { return cslot(c, k->field); }
+
+double sv_case_key_get_deg(const sv_case *c, const sv_case_key *k)
+{
+    return k->deg_field != SV_NO_DEG ? cslot(c, k->deg_field) : cslot(c, k->field) * 180 / M_PI;
+}
+
+void sv_case_key_set(sv_case *c, const sv_case_key *k, double x, int is_deg, sv_radians_mode mode)
+{
+    int angle = k->unit == SV_UNIT_ANGLE;
+    *slot(c, k->field) = angle && is_deg ? sv_deg_to_rad(x, mode) : x;
+    if (k->deg_field != SV_NO_DEG)
+        *slot(c, k->deg_field) = is_deg ? x : x * 180.0 / M_PI;
+}
+
+int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen)
+{
+    int bad = k->lo_open ? !(v > k->lo) : !(v >= k->lo);
+    if (!bad && v <= k->hi)
+        return 0;
+    snprintf(why, whylen, "value %.6g out of range %s%.6g, %.6g]%s", v, k->lo_open ? "(" : "[", k->lo, k->hi,
+             k->unit == SV_UNIT_ANGLE ? " rad" : "");
+    return -1;
+}

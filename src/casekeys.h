@@ -1,0 +1,50 @@
+/* casekeys.h -- the one table of case-file keys.
+ *
+ * Contract: sv_case_keys[] lists every value key of a case file (all but
+ * [case] title) in file order with its section, unit, the sv_case field it
+ * fills (byte offset; for angles also the field keeping the degrees as
+ * written, or SV_NO_DEG) and its allowed physical range.  The case reader,
+ * its range checks, `sweep --vary`, `check`'s header and the JSON printer
+ * all go through this table, so a key is spelled once. */
+#ifndef SV_CASEKEYS_H
+#define SV_CASEKEYS_H
+
+#include "params.h"
+#include <stddef.h>
+
+typedef enum { SV_UNIT_NONE, SV_UNIT_ANGLE } sv_unit;
+
+#define SV_NO_DEG ((size_t)-1)
+
+typedef struct {
+    const char *name;    /* as in the case file */
+    const char *section; /* spacecraft, slew or initial */
+    sv_unit unit;        /* angles are written with deg|rad, stored in rad */
+    size_t field;        /* offsetof(sv_case, ...) of the value (rad for angles) */
+    size_t deg_field;    /* offsetof of the degrees as written, or SV_NO_DEG */
+    double lo, hi;       /* allowed range, [lo, hi] or (lo, hi] (rad for angles) */
+    int lo_open;
+} sv_case_key;
+
+extern const sv_case_key sv_case_keys[];
+#define SV_NCASEKEYS 13
+
+/* The key called name, or NULL. */
+const sv_case_key *sv_case_key_find(const char *name);
+
+/* The stored value (rad for angles). */
+double sv_case_key_get(const sv_case *c, const sv_case_key *k);
+
+/* The value in degrees (the degrees as written when kept, else converted
+   exactly); for an angle key only. */
+double sv_case_key_get_deg(const sv_case *c, const sv_case_key *k);
+
+/* Set a value given in file units (is_deg: an angle written in deg, turned
+   into radians with sv_deg_to_rad(mode)). */
+void sv_case_key_set(sv_case *c, const sv_case_key *k, double value, int is_deg, sv_radians_mode mode);
+
+/* 0 when v is inside the key's range; else -1 with the reason
+   "value V out of range (LO, HI]" (and " rad" for angles) in why. */
+int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen);
+
+#endif
