@@ -1,4 +1,4 @@
-# slewvop -- build, test, report.  `make`, `make test`, `make report`.
+# slewvop -- build, test, report.  `make`, `make check` (fast), `make test` (full), `make report`.
 # Every target first runs scripts/deps, which installs what is missing.
 
 CC      ?= gcc
@@ -16,7 +16,7 @@ LIBOBJ_SAN  := $(LIBSRC:src/%.c=$(BUILD)/asan/obj/%.o)
 TESTS       := $(TESTSRC:tests/%.c=$(BUILD)/tests/%)
 TESTS_SAN   := $(TESTSRC:tests/%.c=$(BUILD)/asan/tests/%)
 
-.PHONY: FORCE all deps deps-report deps-fuzz test bench report clean fuzz memcheck
+.PHONY: FORCE all deps deps-report deps-fuzz check test bench report clean fuzz memcheck
 .DELETE_ON_ERROR:
 .SECONDARY:
 
@@ -50,6 +50,11 @@ $(BUILD)/asan/tests/%: tests/%.c tests/check.h tests/fuzz/targets.c $(LIBOBJ_SAN
 
 $(BUILD)/bench: tests/bench.c $(LIBOBJ)
 	$(CC) $(WARN) $(OPT) -Isrc $(GSL_CFLAGS) $< $(LIBOBJ) $(GSL_LIBS) -lm -pthread -o $@
+
+# make check: the plain suite (no sanitizers, no report) for everyday work,
+# well under a minute; ends "N passed, N failed".
+check: $(BUILD)/slewvop $(TESTS)
+	@tests/run.sh --plain $(BUILD)
 
 # make test: the whole suite, then again under ASan/UBSan; ends "N passed, N failed".
 test: deps-report $(BUILD)/slewvop $(TESTS) $(BUILD)/asan/slewvop $(TESTS_SAN)

@@ -3,7 +3,11 @@
 # against each build (normal, then sanitized), count the PASS/FAIL lines and
 # end with "N passed, N failed"; exit 1 on any failure.
 # A test program that exits non-zero without a FAIL line counts one failure.
+# tests/run.sh --plain BUILD_DIR: that build only, without the once-only
+# scripts (the report); `make check`.
 cd "$(dirname "$0")/.." || exit 1
+once=1
+if [ "$1" = --plain ]; then once=0; shift; fi
 pass=0; fail=0
 log=$(mktemp); trap 'rm -f "$log"' EXIT
 run() {  # label command...
@@ -26,8 +30,10 @@ for b in "$@"; do
     done
 done
 # once, not per build: the report (builds it twice in clean copies)
-for s in tests/once_*.sh; do
-    [ -f "$s" ] && run "$s" bash "$s"
-done
+if [ "$once" = 1 ]; then
+    for s in tests/once_*.sh; do
+        [ -f "$s" ] && run "$s" bash "$s"
+    done
+fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
