@@ -7,12 +7,17 @@
 #ifndef SV_TEST_CHECK_H
 #define SV_TEST_CHECK_H
 
+#include "error.h"
 #include <gsl/gsl_math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 static int check_npass, check_nfail;
+
+/* The library's one setup (GSL errors returned, not aborted), before main:
+   the test programs run the library as the CLI does. */
+__attribute__((constructor)) static void check_init(void) { sv_init(); }
 
 static inline void check_report(int ok, const char *name, const char *src, const char *fmt, ...)
 {

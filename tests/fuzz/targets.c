@@ -20,7 +20,7 @@
 
 int sv_fuzz_case(const uint8_t *data, size_t size)
 {
-    gsl_set_error_handler_off();
+    sv_init();
     sv_case c;
     sv_error e;
     if (sv_case_parse("fuzz.ini", (const char *)data, size, SV_RAD_PAPER, &c, &e) != 0) {
@@ -36,7 +36,7 @@ int sv_fuzz_case(const uint8_t *data, size_t size)
 
 int sv_fuzz_printed(const uint8_t *data, size_t size)
 {
-    gsl_set_error_handler_off();
+    sv_init();
     static sv_printed p;
     sv_error e;
     if (sv_printed_parse("fuzz.printed", (const char *)data, size, &p, &e) != 0)
