@@ -8,23 +8,27 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-void sv_buf_init(sv_buf *b) { b->data = NULL; b->len = b->cap = 0; }
+void sv_buf_init(sv_buf *b) { b->data = NULL; b->len = b->cap = 0; b->oom = 0; }
 void sv_buf_free(sv_buf *b) { free(b->data); sv_buf_init(b); }
 
-static void grow(sv_buf *b, size_t need)
+/* Room for need more bytes and a NUL; 0, or -1 (buffer marked failed). */
+static int grow(sv_buf *b, size_t need)
 {
+    if (b->oom)
+        return -1;
     if (b->len + need + 1 <= b->cap)
-        return;
+        return 0;
     size_t cap = b->cap ? b->cap : 4096;
     while (cap < b->len + need + 1)
         cap *= 2;
     char *p = realloc(b->data, cap);
     if (!p) {
-        fputs("slewvop: out of memory\n", stderr);
-        exit(1);
+        b->oom = 1;
+        return -1;
     }
     b->data = p;
     b->cap = cap;
+    return 0;
 }
 
 void sv_buf_printf(sv_buf *b, const char *fmt, ...)
@@ -35,7 +39,8 @@ void sv_buf_printf(sv_buf *b, const char *fmt, ...)
     va_end(ap);
     if (n < 0)
         return;
-    grow(b, (size_t)n);
+    if (grow(b, (size_t)n))
+        return;
     va_start(ap, fmt);
     vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
     va_end(ap);
@@ -45,13 +50,16 @@ void sv_buf_printf(sv_buf *b, const char *fmt, ...)
 void sv_buf_puts(sv_buf *b, const char *s)
 {
     size_t n = strlen(s);
-    grow(b, n);
+    if (grow(b, n))
+        return;
     memcpy(b->data + b->len, s, n + 1);
     b->len += n;
 }
 
 int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err)
 {
+    if (b->oom)
+        return sv_fail(err, path && strcmp(path, "-") ? path : "-", 0, NULL, "out of memory building the output");
     if (!path || strcmp(path, "-") == 0) {
         if (b->len && fwrite(b->data, 1, b->len, stdout) != b->len)
             return sv_fail(err, "-", 0, NULL, "write error on standard output");

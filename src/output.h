@@ -3,7 +3,9 @@
  * Contract: commands append everything to an sv_buf; only after the whole
  * result is computed does sv_buf_commit write it, to stdout or atomically to
  * a file (temporary file in the same folder, then rename), so a failure
- * never leaves half-written output.  sv_buf_printf aborts on out of memory. */
+ * never leaves half-written output.  Out of memory while building marks the
+ * buffer failed (later text is dropped) and sv_buf_commit then reports it
+ * and writes nothing. */
 #ifndef SV_OUTPUT_H
 #define SV_OUTPUT_H
 
@@ -13,6 +15,7 @@
 typedef struct {
     char *data;
     size_t len, cap;
+    int oom; /* a grow failed: the content is incomplete */
 } sv_buf;
 
 void sv_buf_init(sv_buf *b);
