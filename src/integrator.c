@@ -58,15 +58,25 @@ static int jac(double t, const double y[], double *dfdy, double dfdt[], void *pa
     return GSL_SUCCESS;
 }
 
+/* The steppers offered, by GSL's own type names (T->name); the first is the
+   default. */
+static const gsl_odeiv2_step_type *const *const steppers[] = {
+    &gsl_odeiv2_step_rk8pd, &gsl_odeiv2_step_rkf45, &gsl_odeiv2_step_rkck,
+    &gsl_odeiv2_step_msadams, &gsl_odeiv2_step_msbdf,
+};
+#define NSTEPPERS (sizeof steppers / sizeof steppers[0])
+
 static const gsl_odeiv2_step_type *step_type(const char *name)
 {
-    if (!name || strcmp(name, "rk8pd") == 0) return gsl_odeiv2_step_rk8pd;
-    if (strcmp(name, "rkf45") == 0) return gsl_odeiv2_step_rkf45;
-    if (strcmp(name, "rkck") == 0) return gsl_odeiv2_step_rkck;
-    if (strcmp(name, "msadams") == 0) return gsl_odeiv2_step_msadams;
-    if (strcmp(name, "msbdf") == 0) return gsl_odeiv2_step_msbdf;
+    if (!name)
+        return *steppers[0];
+    for (size_t i = 0; i < NSTEPPERS; i++)
+        if (strcmp((*steppers[i])->name, name) == 0)
+            return *steppers[i];
     return NULL;
 }
+
+const char *sv_stepper_name(size_t i) { return i < NSTEPPERS ? (*steppers[i])->name : NULL; }
 
 void sv_theta_grid(double end, size_t n, double *theta)
 {

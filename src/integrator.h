@@ -16,7 +16,7 @@
 #include <stddef.h>
 
 typedef struct {
-    const char *stepper; /* rk8pd (default), rkf45, rkck, msadams, msbdf */
+    const char *stepper; /* a GSL stepper name, see sv_stepper_name; NULL: rk8pd */
     double tol;          /* default 1e-10 */
     unsigned long max_steps; /* per phase; 0: SV_DEFAULT_MAX_STEPS */
 } sv_integ_opts;
@@ -39,6 +39,10 @@ void sv_theta_grid(double end, size_t n, double *theta);
 
 /* Returns 1 if name is a known stepper. */
 int sv_stepper_known(const char *name);
+
+/* The i-th stepper offered (GSL's type name, e.g. "rk8pd"; i = 0 is the
+   default), or NULL past the last. */
+const char *sv_stepper_name(size_t i);
 
 int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
                  double (*out)[4], sv_integ_stats *stats, sv_error *err);
