@@ -1,5 +1,14 @@
 #define _POSIX_C_SOURCE 200809L
-/* cli.c -- argument parsing and the subcommands (see cli.h). */
+/* cli.c -- the commands of build/slewvop (see cli.h).
+ *
+ * Layout: options[] is every option once (name, takes a value, the setter
+ * that checks and stores it in opts); commands[] is every command once
+ * (name, handler, positional arguments, the options it takes, its line in
+ * the main help and its --help text), in the style of Lua's luaL_Reg.  A
+ * handler gets the parsed opts and returns the exit status; every error
+ * goes through report(), the one printer of an sv_error.  To add an option:
+ * a field in opts, a setter and a row of options[], its name in the
+ * commands that take it and a line in their help. */
 #include "cli.h"
 #include "butenin.h"
 #include "caseini.h"
@@ -10,12 +19,13 @@
 #include "printed.h"
 #include "sweep.h"
 #include "printer.h"
+#include "results.h"
 #include "integrator.h"
 #include "output.h"
 #include <errno.h>
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_version.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,18 +55,34 @@ typedef struct {
     sv_state_reading start;
 } opts;
 
-static int die(const char *fmt, const char *a, const char *b)
+/* ---- errors: one printer ---- */
+
+/* "slewvop: FILE:LINE: KEY: reason"; file names the file the error is
+   about when the error itself names none (NULL: leave it).  Returns 1. */
+static int report(const char *file, const sv_error *e)
 {
-    fputs("slewvop: ", stderr);
-    fprintf(stderr, fmt, a, b);
-    fputc('\n', stderr);
+    sv_error c = *e;
+    sv_error_in(&c, file);
+    fprintf(stderr, "slewvop: %s\n", c.msg);
     return 1;
 }
 
-static int fail(const sv_error *e)
+/* A usage error of the command: "slewvop: CMD: reason".  Returns 1. */
+static int usage(const opts *o, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static int usage(const opts *o, const char *fmt, ...)
 {
-    fprintf(stderr, "slewvop: %s\n", e->msg);
-    return 1;
+    char why[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, sizeof why, fmt, ap);
+    va_end(ap);
+    sv_error e;
+    sv_fail(&e, NULL, 0, o->cmd, "%s", why);
+    return report(NULL, &e);
 }
 
 /* --format: dflt when not given, else one of the words of `allowed`
@@ -80,31 +106,24 @@ static int pick_format(opts *o, const char *dflt, const char *allowed)
         size_t l = strlen(msg);
         snprintf(msg + l, sizeof msg - l, "%s%s", i == 0 ? "" : i + 1 < n ? ", " : " or ", w[i]);
     }
-    fprintf(stderr, "slewvop: %s: --format: '%s' is not %s\n", o->cmd, o->format, msg);
-    return 1;
+    return usage(o, "--format: '%s' is not %s", o->format, msg);
 }
 
 /* ---- help texts ---- */
 
-static const char *help_main =
+static const char help_head[] =
     "usage: slewvop COMMAND [ARGS] [OPTIONS]\n"
     "\n"
     "Reproduces 'Analytical Solution of Attitude Motion for Spacecraft with a\n"
     "Slewing Appendage': the exact pitch/vibration equations (12)-(15) and\n"
     "Butenin's closed-form solution (40)-(53).\n"
     "\n"
-    "commands:\n"
-    "  integrate CASE.ini   numerical solution of (12)-(15) as TSV\n"
-    "  solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex\n"
-    "  analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV\n"
-    "  check CASE.ini PRINTED  the paper's printed numbers against ours\n"
-    "  compare CASE.ini     accuracy of the closed form against the numerics\n"
-    "  trace CASE.ini       the method step by step, for teaching\n"
-    "  sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid\n"
+    "commands:\n";
+static const char help_tail[] =
     "\n"
     "'slewvop COMMAND --help' describes each command; --version the version.\n";
 
-static const char *help_integrate =
+static const char help_integrate[] =
     "usage: slewvop integrate CASE.ini [--radians paper|exact]\n"
     "         [--to slew|twelfth|orbit|THETA] [--points N] [--tol T]\n"
     "         [--stepper rk8pd|rkf45|rkck|msadams|msbdf] [-o FILE]\n"
@@ -128,7 +147,7 @@ static const char *help_integrate =
     "  --stats                print 'slewvop: stats: steps N failed N rhs N jac N'\n"
     "                         on stderr (the integrator's work)\n";
 
-static const char *help_solve =
+static const char help_solve[] =
     "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex]\n"
     "         [--ascii] [-o FILE]\n"
     "\n"
@@ -151,7 +170,7 @@ static const char *help_solve =
     "                  compare, trace.\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
-static const char *help_analytic =
+static const char help_analytic[] =
     "usage: slewvop analytic CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
     "         [--linear] [-o FILE]\n"
     "\n"
@@ -161,7 +180,7 @@ static const char *help_analytic =
     "solution (40) instead (no variation-of-parameters corrections).\n"
     "  --to, --points, --radians, -o  as for integrate\n";
 
-static const char *help_check =
+static const char help_check[] =
     "usage: slewvop check CASE.ini PRINTED [--radians paper|exact] [--ledger FILE]\n"
     "         [-o FILE]\n"
     "\n"
@@ -173,7 +192,7 @@ static const char *help_check =
     "errata.tsv beside PRINTED unless --ledger names another.  Exit status 1 if\n"
     "any number is UNEXPLAINED.\n";
 
-static const char *help_compare =
+static const char help_compare[] =
     "usage: slewvop compare CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
     "         [--tol T] [--stepper S] [--format text|json|tsv] [-o FILE]\n"
     "\n"
@@ -184,13 +203,13 @@ static const char *help_compare =
     "numerical response) and max/amplitude.  --format tsv writes the series\n"
     "'# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for plotting.\n";
 
-static const char *help_trace =
+static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex] [-o FILE]\n"
     "\n"
     "Walks through Butenin's method for one case, step by step: each step headed\n"
     "by its equation numbers, with its intermediate values and a one-line check.\n";
 
-static const char *help_sweep =
+static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
     "         [--radians paper|exact] [-j N] [-o FILE]\n"
     "\n"
@@ -204,12 +223,7 @@ static const char *help_sweep =
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n";
 
-/* ---- option parsing ---- */
-
-typedef struct {
-    const char *name;
-    int has_value;
-} optspec;
+/* ---- options: each once ---- */
 
 static int parse_long(const char *s, long *v)
 {
@@ -233,21 +247,153 @@ static int parse_double(const char *s, double *v)
     return 0;
 }
 
+/* A setter checks val and stores it; 0, or 1 after printing the error. */
+typedef int (*opt_setter)(opts *o, const char *val);
+
+static int set_radians(opts *o, const char *val)
+{
+    if (strcmp(val, "paper") == 0) o->rad = SV_RAD_PAPER;
+    else if (strcmp(val, "exact") == 0) o->rad = SV_RAD_EXACT;
+    else return usage(o, "--radians: '%s' is not paper or exact", val);
+    return 0;
+}
+
+static int set_to(opts *o, const char *val) { o->to = val; return 0; }
+
+static int set_points(opts *o, const char *val)
+{
+    long n;
+    if (parse_long(val, &n) || n < 2 || n > 100000000)
+        return usage(o, "--points: '%s' is not an integer from 2 to 1e8", val);
+    o->points = n;
+    return 0;
+}
+
+static int set_tol(opts *o, const char *val)
+{
+    double t;
+    if (parse_double(val, &t) || !(t >= 1e-15) || t >= 1)
+        return usage(o, "--tol: '%s' is not a number in [1e-15, 1)", val);
+    o->tol = t;
+    return 0;
+}
+
+static int set_stepper(opts *o, const char *val)
+{
+    if (sv_stepper_known(val)) {
+        o->stepper = val;
+        return 0;
+    }
+    char list[128] = "";
+    for (size_t i = 0; sv_stepper_name(i); i++) {
+        size_t l = strlen(list);
+        snprintf(list + l, sizeof list - l, "%s%s", i ? ", " : "", sv_stepper_name(i));
+    }
+    return usage(o, "--stepper: unknown stepper '%s' (%s)", val, list);
+}
+
+static int set_out(opts *o, const char *val) { o->out = val; return 0; }
+static int set_format(opts *o, const char *val) { o->format = val; return 0; }
+static int set_ascii(opts *o, const char *val) { (void)val; o->ascii = 1; return 0; }
+static int set_linear(opts *o, const char *val) { (void)val; o->linear = 1; return 0; }
+static int set_stats(opts *o, const char *val) { (void)val; o->stats = 1; return 0; }
+static int set_ledger(opts *o, const char *val) { o->ledger = val; return 0; }
+
+static int set_vary(opts *o, const char *val)
+{
+    if (o->nvary >= 2)
+        return usage(o, "--vary: at most two");
+    o->vary[o->nvary++] = val;
+    return 0;
+}
+
+static int set_jobs(opts *o, const char *val)
+{
+    long j;
+    if (parse_long(val, &j) || j < 1 || j > 64)
+        return usage(o, "-j: '%s' is not an integer from 1 to 64", val);
+    o->jobs = j;
+    return 0;
+}
+
+static int set_start(opts *o, const char *val)
+{
+    if (strcmp(val, "velocity") == 0) o->start = SV_STATE_VELOCITY;
+    else if (strcmp(val, "derivative") == 0) o->start = SV_STATE_DERIVATIVE;
+    else return usage(o, "--start: '%s' is not velocity or derivative", val);
+    return 0;
+}
+
+static int set_max_steps(opts *o, const char *val)
+{
+    long n;
+    if (parse_long(val, &n) || n < 1 || n > 1000000000)
+        return usage(o, "--max-steps: '%s' is not an integer from 1 to 1e9", val);
+    o->max_steps = n;
+    return 0;
+}
+
+typedef struct {
+    const char *name;
+    int has_value;
+    opt_setter set;
+} option;
+
+static const option options[] = {
+    {"--radians", 1, set_radians},
+    {"--to", 1, set_to},
+    {"--points", 1, set_points},
+    {"--tol", 1, set_tol},
+    {"--stepper", 1, set_stepper},
+    {"-o", 1, set_out},
+    {"--format", 1, set_format},
+    {"--ascii", 0, set_ascii},
+    {"--linear", 0, set_linear},
+    {"--stats", 0, set_stats},
+    {"--ledger", 1, set_ledger},
+    {"--vary", 1, set_vary},
+    {"-j", 1, set_jobs},
+    {"--start", 1, set_start},
+    {"--max-steps", 1, set_max_steps},
+    {NULL, 0, NULL},
+};
+
+/* ---- commands ---- */
+
+typedef struct command {
+    const char *name;
+    int (*run)(opts *o);
+    int npos;            /* positional arguments, all required */
+    const char *options; /* the names of options[] it takes, space-separated */
+    const char *summary; /* its line in the main help */
+    const char *help;    /* its --help */
+} command;
+
+/* 1 if the space-separated list names the option */
+static int takes(const char *list, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = list; (p = strstr(p, name)) != NULL; p += n)
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+            return 1;
+    return 0;
+}
+
 /* Returns 0 ok, 1 error printed, 2 help printed. */
-static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, const char *help, opts *o)
+static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
 {
     memset(o, 0, sizeof *o);
     o->cmd = argv[1];
     o->rad = SV_RAD_PAPER;
     o->points = 0; /* not given: each command has its default */
     o->tol = SV_DEFAULT_TOL;
-    o->stepper = SV_DEFAULT_STEPPER;
+    o->stepper = sv_stepper_name(0);
     o->to = "twelfth";
     o->format = NULL;
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(help, stdout);
+            fputs(cmd->help, stdout);
             return 2;
         }
         if (a[0] == '-' && a[1] != '\0') {
@@ -259,81 +405,32 @@ static int parse_opts(int argc, char **argv, const optspec *spec, int maxpos, co
                 nl = sizeof name - 1;
             memcpy(name, a, nl);
             name[nl] = '\0';
-            const optspec *sp = NULL;
-            for (const optspec *p = spec; p->name; p++)
-                if (strcmp(p->name, name) == 0)
+            const option *sp = NULL;
+            for (const option *p = options; p->name; p++)
+                if (strcmp(p->name, name) == 0 && takes(cmd->options, name))
                     sp = p;
             if (!sp)
-                return die("%s: unknown option '%s' (see --help)", o->cmd, name);
+                return usage(o, "unknown option '%s' (see --help)", name);
             if (sp->has_value) {
                 if (eq)
                     val = eq + 1;
                 else if (i + 1 < argc)
                     val = argv[++i];
                 else
-                    return die("%s: %s: missing value", o->cmd, name);
+                    return usage(o, "%s: missing value", name);
             } else if (eq) {
-                return die("%s: %s: takes no value", o->cmd, name);
+                return usage(o, "%s: takes no value", name);
             }
-            if (strcmp(name, "--radians") == 0) {
-                if (strcmp(val, "paper") == 0) o->rad = SV_RAD_PAPER;
-                else if (strcmp(val, "exact") == 0) o->rad = SV_RAD_EXACT;
-                else return die("%s: --radians: '%s' is not paper or exact", o->cmd, val);
-            } else if (strcmp(name, "--to") == 0) {
-                o->to = val;
-            } else if (strcmp(name, "--points") == 0) {
-                long n;
-                if (parse_long(val, &n) || n < 2 || n > 100000000)
-                    return die("%s: --points: '%s' is not an integer from 2 to 1e8", o->cmd, val);
-                o->points = n;
-            } else if (strcmp(name, "--tol") == 0) {
-                double t;
-                if (parse_double(val, &t) || !(t >= 1e-15) || t >= 1)
-                    return die("%s: --tol: '%s' is not a number in [1e-15, 1)", o->cmd, val);
-                o->tol = t;
-            } else if (strcmp(name, "--stepper") == 0) {
-                if (!sv_stepper_known(val))
-                    return die("%s: --stepper: unknown stepper '%s' (rk8pd, rkf45, rkck, msadams, msbdf)", o->cmd, val);
-                o->stepper = val;
-            } else if (strcmp(name, "-o") == 0) {
-                o->out = val;
-            } else if (strcmp(name, "--format") == 0) {
-                o->format = val;
-            } else if (strcmp(name, "--ascii") == 0) {
-                o->ascii = 1;
-            } else if (strcmp(name, "--vary") == 0) {
-                if (o->nvary >= 2)
-                    return die("%s: --vary: at most two%s", o->cmd, "");
-                o->vary[o->nvary++] = val;
-            } else if (strcmp(name, "-j") == 0) {
-                long j;
-                if (parse_long(val, &j) || j < 1 || j > 64)
-                    return die("%s: -j: '%s' is not an integer from 1 to 64", o->cmd, val);
-                o->jobs = j;
-            } else if (strcmp(name, "--ledger") == 0) {
-                o->ledger = val;
-            } else if (strcmp(name, "--start") == 0) {
-                if (strcmp(val, "velocity") == 0) o->start = SV_STATE_VELOCITY;
-                else if (strcmp(val, "derivative") == 0) o->start = SV_STATE_DERIVATIVE;
-                else return die("%s: --start: '%s' is not velocity or derivative", o->cmd, val);
-            } else if (strcmp(name, "--max-steps") == 0) {
-                long n;
-                if (parse_long(val, &n) || n < 1 || n > 1000000000)
-                    return die("%s: --max-steps: '%s' is not an integer from 1 to 1e9", o->cmd, val);
-                o->max_steps = n;
-            } else if (strcmp(name, "--stats") == 0) {
-                o->stats = 1;
-            } else if (strcmp(name, "--linear") == 0) {
-                o->linear = 1;
-            }
+            if (sp->set(o, val))
+                return 1;
         } else {
-            if (o->npos >= maxpos)
-                return die("%s: unexpected argument '%s' (see --help)", o->cmd, a);
+            if (o->npos >= cmd->npos)
+                return usage(o, "unexpected argument '%s' (see --help)", a);
             o->pos[o->npos++] = a;
         }
     }
-    if (o->npos < maxpos)
-        return die("%s: missing argument%s (see --help)", o->cmd, maxpos > 1 ? "s" : "");
+    if (o->npos < cmd->npos)
+        return usage(o, "missing argument%s (see --help)", cmd->npos > 1 ? "s" : "");
     return 0;
 }
 
@@ -346,34 +443,17 @@ static int resolve_end(const opts *o, const sv_case *c, double *end)
     else {
         double t;
         if (parse_double(o->to, &t) || !(t > 0) || t > 1000 * M_PI)
-            return die("%s: --to: '%s' is not slew, twelfth, orbit or a number of radians in (0, 1000 pi]", o->cmd, o->to);
+            return usage(o, "--to: '%s' is not slew, twelfth, orbit or a number of radians in (0, 1000 pi]", o->to);
         *end = t;
     }
     return 0;
 }
 
-static double *grid(double end, long n)
-{
-    double *t = malloc((size_t)n * sizeof *t);
-    if (t)
-        sv_theta_grid(end, (size_t)n, t);
-    return t;
-}
-
-/* Parse the options of a command; returns 1 when the command must return at
- * once with *code (help printed, or an error). */
-static int begin(int argc, char **argv, const optspec *spec, int npos, const char *help, opts *o, int *code)
-{
-    int r = parse_opts(argc, argv, spec, npos, help, o);
-    *code = r == 2 ? 0 : 1;
-    return r != 0;
-}
-
-/* Write the finished output (stdout or -o FILE, atomically) and free it. */
+/* Write the finished output (stdout or -o FILE) and free it. */
 static int finish(const opts *o, sv_buf *b)
 {
     sv_error e;
-    int rc = sv_buf_commit(b, o->out, &e) ? fail(&e) : 0;
+    int rc = sv_buf_commit(b, o->out, &e) ? report(NULL, &e) : 0;
     sv_buf_free(b);
     return rc;
 }
@@ -384,52 +464,68 @@ static int alloc_grid(opts *o, double end, double **t, double (**y)[4])
 {
     if (!o->points)
         o->points = 1001;
-    *t = grid(end, o->points);
+    *t = malloc((size_t)o->points * sizeof **t);
     *y = malloc((size_t)o->points * sizeof **y);
     if (!*t || !*y) {
         free(*t);
         free(*y);
-        return die("%s: out of memory for %s points", o->cmd, "--points");
+        return usage(o, "out of memory for --points points");
     }
+    sv_theta_grid(end, (size_t)o->points, *t);
+    return 0;
+}
+
+static int read_case(const opts *o, sv_case *c)
+{
+    sv_error e;
+    return sv_case_read(o->pos[0], o->rad, c, &e) ? report(NULL, &e) : 0;
+}
+
+static void print_warnings(const char *file, const sv_solution *s)
+{
+    char w[8][256];
+    int n = sv_validity_warnings(s, w, 8);
+    for (int i = 0; i < n; i++)
+        fprintf(stderr, "slewvop: warning: %s: %s\n", file, w[i]);
+}
+
+/* Read the case and solve; on failure prints the message and returns 1. */
+static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
+{
+    if (read_case(o, c))
+        return 1;
+    sv_error e;
+    sv_solve_opts so = {o->start};
+    if (sv_solve(c, &so, s, &e))
+        return report(o->pos[0], &e);
     return 0;
 }
 
 /* ---- integrate ---- */
 
-static int cmd_integrate(int argc, char **argv)
+static int cmd_integrate(opts *o)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
-                                   {"--stepper", 1}, {"-o", 1}, {"--stats", 0}, {"--max-steps", 1}, {NULL, 0}};
-    opts o;
-    int code;
-    if (begin(argc, argv, spec, 1, help_integrate, &o, &code))
-        return code;
     sv_case c;
-    sv_error e;
-    if (sv_case_read(o.pos[0], o.rad, &c, &e))
-        return fail(&e);
     double end;
-    if (resolve_end(&o, &c, &end))
+    if (read_case(o, &c) || resolve_end(o, &c, &end))
         return 1;
     double *t;
     double (*y)[4];
-    if (alloc_grid(&o, end, &t, &y))
+    if (alloc_grid(o, end, &t, &y))
         return 1;
-    sv_integ_opts io = {o.stepper, o.tol, (unsigned long)o.max_steps};
+    sv_integ_opts io = {o->stepper, o->tol, (unsigned long)o->max_steps};
     sv_integ_stats st;
+    sv_error e;
     int rc = 0;
-    if (sv_integrate(&c, &io, t, (size_t)o.points, y, &st, &e)) {
-        char msg[1400];
-        snprintf(msg, sizeof msg, "%s: %s", o.pos[0], e.msg);
-        fprintf(stderr, "slewvop: %s\n", msg);
-        rc = 1;
+    if (sv_integrate(&c, &io, t, (size_t)o->points, y, &st, &e)) {
+        rc = report(o->pos[0], &e);
     } else {
         sv_buf b;
         sv_buf_init(&b);
-        sv_buf_state_table(&b, t, y, (size_t)o.points);
-        if (sv_buf_commit(&b, o.out, &e))
-            rc = fail(&e);
-        else if (o.stats)
+        sv_buf_state_table(&b, t, y, (size_t)o->points);
+        if (sv_buf_commit(&b, o->out, &e))
+            rc = report(NULL, &e);
+        else if (o->stats)
             fprintf(stderr, "slewvop: stats: steps %lu failed %lu rhs %lu jac %lu\n", st.steps, st.failed, st.evals, st.jac);
         sv_buf_free(&b);
     }
@@ -440,110 +536,66 @@ static int cmd_integrate(int argc, char **argv)
 
 /* ---- solve, analytic ---- */
 
-/* Read the case and solve; on failure prints the message and returns 1. */
-static void print_warnings(const char *file, const sv_solution *s)
+static int cmd_solve(opts *o)
 {
-    char w[8][256];
-    int n = sv_validity_warnings(s, w, 8);
-    for (int i = 0; i < n; i++)
-        fprintf(stderr, "slewvop: warning: %s: %s\n", file, w[i]);
-}
-
-static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
-{
-    sv_error e;
-    if (sv_case_read(o->pos[0], o->rad, c, &e))
-        return fail(&e);
-    sv_solve_opts so = {o->start};
-    if (sv_solve(c, &so, s, &e)) {
-        fprintf(stderr, "slewvop: %s: %s\n", o->pos[0], e.msg);
-        return 1;
-    }
-    return 0;
-}
-
-/* begin(), then read and solve the case. */
-static int begin_solved(int argc, char **argv, const optspec *spec, int npos, const char *help, opts *o,
-                        sv_case *c, sv_solution *s, int *code)
-{
-    if (begin(argc, argv, spec, npos, help, o, code))
-        return 1;
-    *code = 1;
-    return load_and_solve(o, c, s);
-}
-
-static int cmd_solve(int argc, char **argv)
-{
-    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"--ascii", 0}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
-    opts o;
-    int code;
-    if (begin(argc, argv, spec, 1, help_solve, &o, &code))
-        return code;
-    if (pick_format(&o, "paper", "paper json tex"))
+    if (pick_format(o, "paper", "paper json tex"))
         return 1;
     sv_case c;
     static sv_solution s;
-    if (load_and_solve(&o, &c, &s))
+    if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o.pos[0], &s);
+    print_warnings(o->pos[0], &s);
     sv_buf b;
     sv_buf_init(&b);
-    if (strcmp(o.format, "json") == 0)
-        sv_print_json(&b, &s, o.rad);
-    else if (strcmp(o.format, "tex") == 0)
-        sv_print_tex(&b, &s, o.rad);
+    if (strcmp(o->format, "json") == 0)
+        sv_print_json(&b, &s, o->rad);
+    else if (strcmp(o->format, "tex") == 0)
+        sv_print_tex(&b, &s, o->rad);
     else
-        sv_print_paper(&b, &s, o.rad, o.ascii);
-    return finish(&o, &b);
+        sv_print_paper(&b, &s, o->rad, o->ascii);
+    return finish(o, &b);
 }
 
-static int cmd_analytic(int argc, char **argv)
+static int cmd_analytic(opts *o)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--linear", 0},
-                                   {"-o", 1}, {"--start", 1}, {NULL, 0}};
-    opts o;
     sv_case c;
     static sv_solution s;
-    int code;
-    if (begin_solved(argc, argv, spec, 1, help_analytic, &o, &c, &s, &code))
-        return code;
+    if (load_and_solve(o, &c, &s))
+        return 1;
     double end;
-    if (resolve_end(&o, &c, &end))
+    if (resolve_end(o, &c, &end))
         return 1;
     double *t;
     double (*y)[4];
-    if (alloc_grid(&o, end, &t, &y))
+    if (alloc_grid(o, end, &t, &y))
         return 1;
-    for (long j = 0; j < o.points; j++)
-        (o.linear ? sv_linear_form : sv_closed_form)(&s, t[j], y[j]);
+    for (long j = 0; j < o->points; j++)
+        (o->linear ? sv_linear_form : sv_closed_form)(&s, t[j], y[j]);
     sv_buf b;
     sv_buf_init(&b);
-    sv_buf_state_table(&b, t, y, (size_t)o.points);
+    sv_buf_state_table(&b, t, y, (size_t)o->points);
     free(t);
     free(y);
-    return finish(&o, &b);
+    return finish(o, &b);
 }
 
 /* ---- check ---- */
 
-static int cmd_check(int argc, char **argv)
+static int cmd_check(opts *o)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--ledger", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
-    opts o;
     sv_case c;
     static sv_solution s;
-    int code;
-    if (begin_solved(argc, argv, spec, 2, help_check, &o, &c, &s, &code))
-        return code;
+    if (load_and_solve(o, &c, &s))
+        return 1;
     static sv_printed p;
     static sv_ledger L;
     sv_error e;
-    if (sv_printed_read(o.pos[1], &p, &e))
-        return fail(&e);
+    if (sv_printed_read(o->pos[1], &p, &e))
+        return report(NULL, &e);
     char ledger[1024], tag[64];
-    const char *pr = o.pos[1], *slash = strrchr(pr, '/');
-    if (o.ledger)
-        snprintf(ledger, sizeof ledger, "%s", o.ledger);
+    const char *pr = o->pos[1], *slash = strrchr(pr, '/');
+    if (o->ledger)
+        snprintf(ledger, sizeof ledger, "%s", o->ledger);
     else if (slash)
         snprintf(ledger, sizeof ledger, "%.*s/errata.tsv", (int)(slash - pr), pr);
     else
@@ -551,34 +603,14 @@ static int cmd_check(int argc, char **argv)
     const char *base = slash ? slash + 1 : pr;
     snprintf(tag, sizeof tag, "%.*s", (int)strcspn(base, "."), base);
     if (sv_ledger_read(ledger, &L, &e))
-        return fail(&e);
+        return report(NULL, &e);
     static sv_check_result res;
-    if (sv_check(&s, &p, &L, tag, &res, &e)) {
-        fprintf(stderr, "slewvop: %s:%s\n", o.pos[1], e.msg);
-        return 1;
-    }
+    if (sv_check(&s, &p, &L, tag, &res, &e))
+        return report(o->pos[1], &e);
     sv_buf b;
     sv_buf_init(&b);
-    sv_buf_printf(&b, "# slewvop check %s %s (radians: %s; ledger %s)\n", o.pos[0], o.pos[1],
-                  o.rad == SV_RAD_PAPER ? "paper" : "exact", ledger);
-    sv_buf_puts(&b, "# name\tprinted\tcomputed\tdiff_units\tverdict\n");
-    for (int i = 0; i < res.n; i++) {
-        const sv_check_row *w = &res.row[i];
-        if (gsl_finite(w->printed))
-            sv_buf_printf(&b, "%s\t%.*f\t", w->name, w->decimals, w->printed);
-        else
-            sv_buf_printf(&b, "%s\t-\t", w->name);
-        if (!gsl_finite(w->printed) && gsl_finite(w->computed))
-            sv_buf_printf(&b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
-        else if (gsl_finite(w->computed))
-            sv_buf_printf(&b, "%.*f\t%.1f\t%s\n", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
-        else
-            sv_buf_printf(&b, "-\t-\t%s\n", w->verdict);
-    }
-    sv_buf_printf(&b, "# summary %s: %d numbers: %d match, %d explained by the ledger, %d UNEXPLAINED\n", tag,
-                  res.n, res.nmatch, res.nexplained, res.nunexplained);
-    int rc = sv_buf_commit(&b, o.out, &e) ? fail(&e) : 0;
-    sv_buf_free(&b);
+    sv_results_check(&b, o->pos[0], o->pos[1], o->rad, ledger, tag, &res);
+    int rc = finish(o, &b);
     if (rc == 0 && res.nunexplained)
         rc = 1;
     return rc;
@@ -586,168 +618,122 @@ static int cmd_check(int argc, char **argv)
 
 /* ---- compare, trace ---- */
 
-static void jstats(sv_buf *b, const char *key, const sv_err_stats *s, int comma)
+static int cmd_compare(opts *o)
 {
-    sv_buf_printf(b, "\"%s\": {\"max\": %.6e, \"rms\": %.6e, \"max_during\": %.6e, \"max_after\": %.6e, "
-                     "\"amplitude\": %.6e, \"relative\": %.6e}%s",
-                  key, s->max, s->rms, s->max_during, s->max_after, s->amplitude, s->relative, comma ? ", " : "");
-}
-
-static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
-{
-    sv_buf_printf(b, "%-12s %11.3e %11.3e %11.3e %11.3e %11.3e %9.3f\n", label, s->max, s->rms, s->max_during,
-                  s->max_after, s->amplitude, s->relative);
-}
-
-static int cmd_compare(int argc, char **argv)
-{
-    static const optspec spec[] = {{"--radians", 1}, {"--to", 1}, {"--points", 1}, {"--tol", 1},
-                                   {"--stepper", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
-    opts o;
-    int code;
-    if (begin(argc, argv, spec, 1, help_compare, &o, &code))
-        return code;
-    if (pick_format(&o, "text", "text json tsv"))
+    if (pick_format(o, "text", "text json tsv"))
         return 1;
-    if (!o.points)
-        o.points = 2001;
+    if (!o->points)
+        o->points = 2001;
     sv_case c;
     static sv_solution s;
-    if (load_and_solve(&o, &c, &s))
+    if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o.pos[0], &s);
+    print_warnings(o->pos[0], &s);
     double end;
-    if (resolve_end(&o, &c, &end))
+    if (resolve_end(o, &c, &end))
         return 1;
-    sv_integ_opts io = {o.stepper, o.tol, 0};
+    sv_integ_opts io = {o->stepper, o->tol, 0};
     sv_comparison cmp;
     sv_error e;
-    int keep = strcmp(o.format, "tsv") == 0;
-    if (sv_compare(&s, &io, end, (size_t)o.points, keep, &cmp, &e)) {
-        fprintf(stderr, "slewvop: %s: %s\n", o.pos[0], e.msg);
-        return 1;
-    }
+    sv_cmp_format f = strcmp(o->format, "json") == 0 ? SV_CMP_JSON : strcmp(o->format, "tsv") == 0 ? SV_CMP_TSV : SV_CMP_TEXT;
+    if (sv_compare(&s, &io, end, (size_t)o->points, f == SV_CMP_TSV, &cmp, &e))
+        return report(o->pos[0], &e);
     sv_buf b;
     sv_buf_init(&b);
-    if (strcmp(o.format, "json") == 0) {
-        sv_buf_printf(&b, "{\"case\": ");
-        sv_buf_printf(&b, "\"%s\", \"end\": %.17g, \"points\": %ld, ", o.pos[0], end, o.points);
-        jstats(&b, "psi", &cmp.psi, 1);
-        jstats(&b, "u", &cmp.u, 1);
-        sv_buf_puts(&b, "\"linear\": {");
-        jstats(&b, "psi", &cmp.lin_psi, 1);
-        jstats(&b, "u", &cmp.lin_u, 0);
-        sv_buf_puts(&b, "}}\n");
-    } else if (keep) {
-        sv_buf_puts(&b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin\n");
-        for (size_t j = 0; j < cmp.n; j++)
-            sv_buf_printf(&b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", cmp.theta[j], cmp.num[j][0],
-                          cmp.ana[j][0], cmp.lin[j][0], cmp.num[j][2], cmp.ana[j][2], cmp.lin[j][2]);
+    sv_results_compare(&b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp);
+    if (f == SV_CMP_TSV)
         sv_comparison_free(&cmp);
-    } else {
-        sv_buf_printf(&b, "%s: closed form against the numerical solution, %ld points to theta = %.6g\n",
-                      c.title[0] ? c.title : o.pos[0], o.points, end);
-        sv_buf_printf(&b, "%-12s %11s %11s %11s %11s %11s %9s\n", "", "max", "rms", "max_during", "max_after",
-                      "amplitude", "relative");
-        tstats(&b, "psi (51-52)", &cmp.psi);
-        tstats(&b, "u (51-52)", &cmp.u);
-        tstats(&b, "psi (40)", &cmp.lin_psi);
-        tstats(&b, "u (40)", &cmp.lin_u);
-    }
-    return finish(&o, &b);
+    return finish(o, &b);
 }
 
-static int cmd_trace(int argc, char **argv)
+static int cmd_trace(opts *o)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--format", 1}, {"-o", 1}, {"--start", 1}, {NULL, 0}};
-    opts o;
-    int code;
-    if (begin(argc, argv, spec, 1, help_trace, &o, &code))
-        return code;
-    if (pick_format(&o, "text", "text tex"))
+    if (pick_format(o, "text", "text tex"))
         return 1;
     sv_case c;
     static sv_solution s;
-    if (load_and_solve(&o, &c, &s))
+    if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o.pos[0], &s);
+    print_warnings(o->pos[0], &s);
     sv_buf b;
     sv_buf_init(&b);
     sv_error e;
-    int rc = 0;
-    if (sv_trace(&b, &s, strcmp(o.format, "tex") == 0, &e)) {
-        fprintf(stderr, "slewvop: %s: %s\n", o.pos[0], e.msg);
-        rc = 1;
-    } else if (sv_buf_commit(&b, o.out, &e)) {
-        rc = fail(&e);
+    if (sv_trace(&b, &s, strcmp(o->format, "tex") == 0, &e)) {
+        sv_buf_free(&b);
+        return report(o->pos[0], &e);
     }
-    sv_buf_free(&b);
-    return rc;
+    return finish(o, &b);
 }
 
 /* ---- sweep ---- */
 
-static int cmd_sweep(int argc, char **argv)
+static int cmd_sweep(opts *o)
 {
-    static const optspec spec[] = {{"--radians", 1}, {"--vary", 1}, {"-j", 1}, {"-o", 1}, {NULL, 0}};
-    opts o;
-    int code;
-    if (begin(argc, argv, spec, 1, help_sweep, &o, &code))
-        return code;
-    if (o.nvary == 0)
-        return die("%s: --vary KEY=FROM:TO:N is required%s", o.cmd, "");
+    if (o->nvary == 0)
+        return usage(o, "--vary KEY=FROM:TO:N is required");
     sv_vary v[2];
     sv_error e;
-    for (int k = 0; k < o.nvary; k++)
-        if (sv_vary_parse(o.vary[k], &v[k], &e))
-            return fail(&e);
-    if (o.nvary == 2 && strcmp(v[0].key, v[1].key) == 0)
-        return die("%s: --vary: '%s' given twice", o.cmd, v[0].key);
+    for (int k = 0; k < o->nvary; k++)
+        if (sv_vary_parse(o->vary[k], &v[k], &e))
+            return report(NULL, &e);
+    if (o->nvary == 2 && strcmp(v[0].key, v[1].key) == 0)
+        return usage(o, "--vary: '%s' given twice", v[0].key);
     sv_case c;
-    if (sv_case_read(o.pos[0], o.rad, &c, &e))
-        return fail(&e);
-    long jobs = o.jobs ? o.jobs : sysconf(_SC_NPROCESSORS_ONLN);
+    if (read_case(o, &c))
+        return 1;
+    long jobs = o->jobs ? o->jobs : sysconf(_SC_NPROCESSORS_ONLN);
     sv_buf b;
     sv_buf_init(&b);
-    int rc = 0;
-    if (sv_sweep(&c, o.rad, v, o.nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e))
-        rc = fail(&e);
-    else if (sv_buf_commit(&b, o.out, &e))
-        rc = fail(&e);
-    sv_buf_free(&b);
-    return rc;
+    if (sv_sweep(&c, o->rad, v, o->nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e)) {
+        sv_buf_free(&b);
+        return report(NULL, &e);
+    }
+    return finish(o, &b);
 }
 
-/* ---- dispatch ---- */
-
-typedef struct {
-    const char *name;
-    int (*fn)(int, char **);
-} command;
+/* ---- the commands table ---- */
 
 static const command commands[] = {
-    {"integrate", cmd_integrate},
-    {"solve", cmd_solve},
-    {"analytic", cmd_analytic},
-    {"check", cmd_check},
-    {"compare", cmd_compare},
-    {"trace", cmd_trace},
-    {"sweep", cmd_sweep},
-    {NULL, NULL},
+    {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps",
+     "integrate CASE.ini   numerical solution of (12)-(15) as TSV", help_integrate},
+    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start",
+     "solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex", help_solve},
+    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start",
+     "analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV", help_analytic},
+    {"check", cmd_check, 2, "--radians --ledger -o --start",
+     "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
+    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start",
+     "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
+    {"trace", cmd_trace, 1, "--radians --format -o --start",
+     "trace CASE.ini       the method step by step, for teaching", help_trace},
+    {"sweep", cmd_sweep, 1, "--radians --vary -j -o",
+     "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
+    {NULL, NULL, 0, NULL, NULL, NULL},
 };
+
+static void main_help(FILE *f)
+{
+    fputs(help_head, f);
+    for (const command *c = commands; c->name; c++)
+        fprintf(f, "  %s\n", c->summary);
+    fputs(help_tail, f);
+}
 
 int sv_cli_main(int argc, char **argv)
 {
-    gsl_set_error_handler_off();
+    sv_init();
     if (argc < 2)
-        return fputs(help_main, stderr), 1;
+        return main_help(stderr), 1;
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0)
-        return fputs(help_main, stdout), 0;
+        return main_help(stdout), 0;
     if (strcmp(argv[1], "--version") == 0)
         return printf("slewvop %s (GSL %s)\n", SV_VERSION, gsl_version), 0;
     for (const command *c = commands; c->name; c++)
-        if (strcmp(c->name, argv[1]) == 0)
-            return c->fn(argc, argv);
+        if (strcmp(c->name, argv[1]) == 0) {
+            opts o;
+            int r = parse_opts(argc, argv, c, &o);
+            return r == 2 ? 0 : r ? 1 : c->run(&o);
+        }
     fprintf(stderr, "slewvop: unknown command '%s' (see slewvop --help)\n", argv[1]);
     return 1;
 }

@@ -1,0 +1,68 @@
+/* results.c -- check and compare layouts (see results.h). */
+#include "results.h"
+#include <gsl/gsl_math.h>
+
+void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
+                      const char *ledger, const char *tag, const sv_check_result *res)
+{
+    sv_buf_printf(b, "# slewvop check %s %s (radians: %s; ledger %s)\n", casefile, printedfile,
+                  mode == SV_RAD_PAPER ? "paper" : "exact", ledger);
+    sv_buf_puts(b, "# name\tprinted\tcomputed\tdiff_units\tverdict\n");
+    for (int i = 0; i < res->n; i++) {
+        const sv_check_row *w = &res->row[i];
+        if (gsl_finite(w->printed))
+            sv_buf_printf(b, "%s\t%.*f\t", w->name, w->decimals, w->printed);
+        else
+            sv_buf_printf(b, "%s\t-\t", w->name);
+        if (!gsl_finite(w->printed) && gsl_finite(w->computed))
+            sv_buf_printf(b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
+        else if (gsl_finite(w->computed))
+            sv_buf_printf(b, "%.*f\t%.1f\t%s\n", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
+        else
+            sv_buf_printf(b, "-\t-\t%s\n", w->verdict);
+    }
+    sv_buf_printf(b, "# summary %s: %d numbers: %d match, %d explained by the ledger, %d UNEXPLAINED\n", tag,
+                  res->n, res->nmatch, res->nexplained, res->nunexplained);
+}
+
+static void jstats(sv_buf *b, const char *key, const sv_err_stats *s, int comma)
+{
+    sv_buf_printf(b, "\"%s\": {\"max\": %.6e, \"rms\": %.6e, \"max_during\": %.6e, \"max_after\": %.6e, "
+                     "\"amplitude\": %.6e, \"relative\": %.6e}%s",
+                  key, s->max, s->rms, s->max_during, s->max_after, s->amplitude, s->relative, comma ? ", " : "");
+}
+
+static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
+{
+    sv_buf_printf(b, "%-12s %11.3e %11.3e %11.3e %11.3e %11.3e %9.3f\n", label, s->max, s->rms, s->max_during,
+                  s->max_after, s->amplitude, s->relative);
+}
+
+void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
+                        long points, const sv_comparison *cmp)
+{
+    if (f == SV_CMP_JSON) {
+        sv_buf_printf(b, "{\"case\": ");
+        sv_buf_printf(b, "\"%s\", \"end\": %.17g, \"points\": %ld, ", casefile, end, points);
+        jstats(b, "psi", &cmp->psi, 1);
+        jstats(b, "u", &cmp->u, 1);
+        sv_buf_puts(b, "\"linear\": {");
+        jstats(b, "psi", &cmp->lin_psi, 1);
+        jstats(b, "u", &cmp->lin_u, 0);
+        sv_buf_puts(b, "}}\n");
+    } else if (f == SV_CMP_TSV) {
+        sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin\n");
+        for (size_t j = 0; j < cmp->n; j++)
+            sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", cmp->theta[j], cmp->num[j][0],
+                          cmp->ana[j][0], cmp->lin[j][0], cmp->num[j][2], cmp->ana[j][2], cmp->lin[j][2]);
+    } else {
+        sv_buf_printf(b, "%s: closed form against the numerical solution, %ld points to theta = %.6g\n", name,
+                      points, end);
+        sv_buf_printf(b, "%-12s %11s %11s %11s %11s %11s %9s\n", "", "max", "rms", "max_during", "max_after",
+                      "amplitude", "relative");
+        tstats(b, "psi (51-52)", &cmp->psi);
+        tstats(b, "u (51-52)", &cmp->u);
+        tstats(b, "psi (40)", &cmp->lin_psi);
+        tstats(b, "u (40)", &cmp->lin_u);
+    }
+}

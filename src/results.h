@@ -1,0 +1,29 @@
+/* results.h -- the layouts of the command results that are not a solution
+ * (printer.h prints the solution itself): check's verdict table and
+ * compare's statistics.
+ *
+ * Contract: each function appends to an sv_buf, never prints, never fails;
+ * the bytes are the command's documented output (see cli.c --help). */
+#ifndef SV_RESULTS_H
+#define SV_RESULTS_H
+
+#include "checker.h"
+#include "compare.h"
+#include "output.h"
+#include "params.h"
+
+/* check: "# slewvop check CASE PRINTED (radians: M; ledger L)", the column
+   header, one row per number (name printed computed diff_units verdict, '-'
+   for what is not finite) and the "# summary" line. */
+void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
+                      const char *ledger, const char *tag, const sv_check_result *res);
+
+typedef enum { SV_CMP_TEXT, SV_CMP_JSON, SV_CMP_TSV } sv_cmp_format;
+
+/* compare: the text table, the JSON object or (when the series were kept)
+   the TSV series.  name: the case title, or the case file when untitled
+   (text); casefile: the case file (JSON). */
+void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
+                        long points, const sv_comparison *cmp);
+
+#endif
