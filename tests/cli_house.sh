@@ -1,0 +1,31 @@
+#!/bin/bash
+# cli_house.sh SLEWVOP -- the house rules of issue 9: every error one line
+# FILE:LINE: KEY: reason (check too), the tables behind the CLI.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
+
+# check: an unknown header key names the printed file, its line and the key
+printf '[header]\nepsilon = 0.02\nbogus = 1\n' > "$T/h.printed"
+expect_error "check: unknown header key names FILE:LINE: KEY" "$T/h.printed:3: bogus: unknown header key" \
+    check cases/case1.ini "$T/h.printed" --ledger paper/errata.tsv
+
+# --stepper: the error lists the steppers of the table, each of which runs
+msg=$("$S" integrate cases/case1.ini --stepper euler 2>&1 >/dev/null)
+list=$(echo "$msg" | sed -n "s/.*unknown stepper 'euler' (\(.*\))$/\1/p")
+[ "$list" = "rk8pd, rkf45, rkck, msadams, msbdf" ] && ok "--stepper error lists the stepper table" "GSL type names" \
+    || bad "--stepper list" "GSL type names" "$msg"
+for st in $(echo "$list" | tr -d ,); do
+    "$S" integrate cases/case1.ini --stepper "$st" --points 3 --to slew >/dev/null 2>&1 \
+        && ok "--stepper $st runs" "stepper table" || bad "--stepper $st" "stepper table" "failed"
+done
+
+# the main help lists each command of the table once, and each has --help
+for c in integrate solve analytic check compare trace sweep; do
+    n=$("$S" --help | grep -c "^  $c ")
+    h=$("$S" $c --help | head -1)
+    [ "$n" = 1 ] && [ "${h#usage: slewvop $c }" != "$h" ] && ok "$c: one line in the main help, its own --help" "commands[]" \
+        || bad "$c help" "commands[]" "main-help lines $n, --help '$h'"
+done
+# an option of another command is unknown here
+expect_error "solve does not take --points" "solve: unknown option '--points'" solve cases/case1.ini --points 3
