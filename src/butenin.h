@@ -72,6 +72,7 @@ typedef enum {
 
 typedef struct {
     sv_state_reading state; /* how the after-slew start state is read off (51) */
+    sv_eom_kind model;      /* equations the closed form is built on: paper (default) or derived */
 } sv_solve_opts;
 
 typedef struct {

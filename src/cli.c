@@ -21,6 +21,7 @@
 #include "printer.h"
 #include "results.h"
 #include "integrator.h"
+#include "modes.h"
 #include "output.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
@@ -53,6 +54,8 @@ typedef struct {
     int stats;
     long max_steps;
     sv_state_reading start;
+    sv_eom_kind model;  /* --model (default paper) */
+    long modes;         /* --modes (0: not given, one mode) */
 } opts;
 
 /* ---- errors: one printer ---- */
@@ -333,6 +336,28 @@ static int set_max_steps(opts *o, const char *val)
     return 0;
 }
 
+static int set_model(opts *o, const char *val)
+{
+    if (sv_eom_kind_parse(val, &o->model))
+        return usage(o, "--model: '%s' is not paper, derived or full", val);
+    return 0;
+}
+
+static int set_modes(opts *o, const char *val)
+{
+    if (parse_long(val, &o->modes) || o->modes < 1 || o->modes > SV_MODES_MAX)
+        return usage(o, "--modes: '%s' is not an integer from 1 to %d", val, SV_MODES_MAX);
+    return 0;
+}
+
+/* The closed form is built on the first-order model: paper or derived. */
+static int closed_form_model(const opts *o)
+{
+    if (o->model == SV_EOM_FULL)
+        return usage(o, "--model full has no closed form (it keeps every term in u); use paper or derived");
+    return 0;
+}
+
 typedef struct {
     const char *name;
     int has_value;
@@ -355,6 +380,8 @@ static const option options[] = {
     {"-j", 1, set_jobs},
     {"--start", 1, set_start},
     {"--max-steps", 1, set_max_steps},
+    {"--model", 1, set_model},
+    {"--modes", 1, set_modes},
     {NULL, 0, NULL},
 };
 
@@ -495,7 +522,8 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     if (read_case(o, c))
         return 1;
     sv_error e;
-    sv_solve_opts so = {o->start};
+    /* compare --model full holds the derived closed form against the full numerics */
+    sv_solve_opts so = {.state = o->start, .model = o->model == SV_EOM_FULL ? SV_EOM_DERIVED : o->model};
     if (sv_solve(c, &so, s, &e))
         return report(o->pos[0], &e);
     return 0;
@@ -509,20 +537,31 @@ static int cmd_integrate(opts *o)
     double end;
     if (read_case(o, &c) || resolve_end(o, &c, &end))
         return 1;
-    double *t;
-    double (*y)[4];
-    if (alloc_grid(o, end, &t, &y))
-        return 1;
-    sv_integ_opts io = {o->stepper, o->tol, (unsigned long)o->max_steps};
+    if (o->modes > 1 && o->model != SV_EOM_FULL)
+        return usage(o, "--modes %ld needs --model full", o->modes);
+    int nm = o->modes > 1 ? (int)o->modes : 1;
+    size_t dim = 2 + 2 * (size_t)nm;
+    if (!o->points)
+        o->points = 1001;
+    double *t = malloc((size_t)o->points * sizeof *t);
+    double *y = malloc((size_t)o->points * dim * sizeof *y);
+    if (!t || !y) {
+        free(t);
+        free(y);
+        return usage(o, "out of memory for --points points");
+    }
+    sv_theta_grid(end, (size_t)o->points, t);
+    sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = (unsigned long)o->max_steps,
+                        .model = o->model, .modes = nm};
     sv_integ_stats st;
     sv_error e;
     int rc = 0;
-    if (sv_integrate(&c, &io, t, (size_t)o->points, y, &st, &e)) {
+    if (sv_integrate_modes(&c, &io, t, (size_t)o->points, y, &st, &e)) {
         rc = report(o->pos[0], &e);
     } else {
         sv_buf b;
         sv_buf_init(&b);
-        sv_buf_state_table(&b, t, y, (size_t)o->points);
+        sv_buf_modes_table(&b, t, y, (size_t)o->points, nm);
         if (sv_buf_commit(&b, o->out, &e))
             rc = report(NULL, &e);
         else if (o->stats)
@@ -538,6 +577,8 @@ static int cmd_integrate(opts *o)
 
 static int cmd_solve(opts *o)
 {
+    if (closed_form_model(o))
+        return 1;
     if (pick_format(o, "paper", "paper json tex"))
         return 1;
     sv_case c;
@@ -558,6 +599,8 @@ static int cmd_solve(opts *o)
 
 static int cmd_analytic(opts *o)
 {
+    if (closed_form_model(o))
+        return 1;
     sv_case c;
     static sv_solution s;
     if (load_and_solve(o, &c, &s))
@@ -632,7 +675,7 @@ static int cmd_compare(opts *o)
     double end;
     if (resolve_end(o, &c, &end))
         return 1;
-    sv_integ_opts io = {o->stepper, o->tol, 0};
+    sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = 0, .model = o->model};
     sv_comparison cmp;
     sv_error e;
     sv_cmp_format f = strcmp(o->format, "json") == 0 ? SV_CMP_JSON : strcmp(o->format, "tsv") == 0 ? SV_CMP_TSV : SV_CMP_TEXT;
@@ -648,6 +691,8 @@ static int cmd_compare(opts *o)
 
 static int cmd_trace(opts *o)
 {
+    if (closed_form_model(o))
+        return 1;
     if (pick_format(o, "text", "text tex"))
         return 1;
     sv_case c;
@@ -694,17 +739,17 @@ static int cmd_sweep(opts *o)
 /* ---- the commands table ---- */
 
 static const command commands[] = {
-    {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps",
+    {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
      "integrate CASE.ini   numerical solution of (12)-(15) as TSV", help_integrate},
-    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start",
+    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model",
      "solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex", help_solve},
-    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start",
+    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model",
      "analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV", help_analytic},
     {"check", cmd_check, 2, "--radians --ledger -o --start",
      "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
-    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start",
+    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model",
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
-    {"trace", cmd_trace, 1, "--radians --format -o --start",
+    {"trace", cmd_trace, 1, "--radians --format -o --start --model",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
     {"sweep", cmd_sweep, 1, "--radians --vary -j -o",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},

@@ -1,6 +1,8 @@
 /* integrator.c -- gsl_odeiv2 driver over the two phases of the motion. */
 #include "integrator.h"
 #include "eom.h"
+#include "slew.h"
+#include "stated.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_odeiv2.h>
@@ -8,6 +10,9 @@
 
 typedef struct {
     sv_model m;
+    sv_stated st;         /* model derived or full */
+    int stated;           /* 1: use st */
+    size_t dim;           /* 4, or 2 + 2 N */
     int after;            /* 0: (12)-(13), 1: (14)-(15) */
     unsigned long evals, jac;
     int bad;              /* singular mass matrix seen */
@@ -16,18 +21,25 @@ typedef struct {
 static int rhs(double t, const double y[], double dydt[], void *params)
 {
     ode_ctx *x = params;
-    double acc[2];
+    double acc[SV_MODES_MAX + 1];
     x->evals++;
-    int rc = x->after ? sv_eom_after(&x->m, y, acc) : sv_eom_slew(&x->m, t, y, acc);
+    int rc;
+    if (x->stated) {
+        sv_slew_state ss;
+        sv_slew_eval(x->m.c, x->after ? x->m.c->dtheta : t, &ss);
+        rc = sv_stated_acc(&x->st, ss.a, ss.da, ss.dda, y, acc);
+    } else {
+        rc = x->after ? sv_eom_after(&x->m, y, acc) : sv_eom_slew(&x->m, t, y, acc);
+    }
     if (rc) {
         x->bad = 1;
         return GSL_EBADFUNC;
     }
-    dydt[0] = y[1];
-    dydt[1] = acc[0];
-    dydt[2] = y[3];
-    dydt[3] = acc[1];
-    for (int i = 0; i < 4; i++)
+    for (size_t i = 0; i < x->dim / 2; i++) {
+        dydt[2 * i] = y[2 * i + 1];
+        dydt[2 * i + 1] = acc[i];
+    }
+    for (size_t i = 0; i < x->dim; i++)
         if (!gsl_finite(dydt[i]))
             return GSL_EBADFUNC;
     return GSL_SUCCESS;
@@ -37,23 +49,24 @@ static int rhs(double t, const double y[], double dydt[], void *params)
 static int jac(double t, const double y[], double *dfdy, double dfdt[], void *params)
 {
     ode_ctx *x = params;
-    double f0[4], f1[4], yy[4];
+    const size_t n = x->dim;
+    double f0[SV_STATE_MAX], f1[SV_STATE_MAX], yy[SV_STATE_MAX];
     x->jac++;
     if (rhs(t, y, f0, params) != GSL_SUCCESS)
         return GSL_EBADFUNC;
-    for (int j = 0; j < 4; j++) {
-        memcpy(yy, y, sizeof yy);
+    for (size_t j = 0; j < n; j++) {
+        memcpy(yy, y, n * sizeof *yy);
         double h = GSL_SQRT_DBL_EPSILON * GSL_MAX_DBL(1.0, fabs(y[j]));
         yy[j] += h;
         if (rhs(t, yy, f1, params) != GSL_SUCCESS)
             return GSL_EBADFUNC;
-        for (int i = 0; i < 4; i++)
-            dfdy[i * 4 + j] = (f1[i] - f0[i]) / h;
+        for (size_t i = 0; i < n; i++)
+            dfdy[i * n + j] = (f1[i] - f0[i]) / h;
     }
     double ht = GSL_SQRT_DBL_EPSILON * GSL_MAX_DBL(1.0, fabs(t));
     if (rhs(t + ht, y, f1, params) != GSL_SUCCESS)
         return GSL_EBADFUNC;
-    for (int i = 0; i < 4; i++)
+    for (size_t i = 0; i < n; i++)
         dfdt[i] = (f1[i] - f0[i]) / ht;
     return GSL_SUCCESS;
 }
@@ -87,7 +100,7 @@ void sv_theta_grid(double end, size_t n, double *theta)
 int sv_stepper_known(const char *name) { return step_type(name) != NULL; }
 
 /* Advance y from *t to t1 with one phase's system. */
-static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, double y[4], sv_error *err)
+static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, double *y, sv_error *err)
 {
     if (t1 <= *t)
         return 0;
@@ -95,18 +108,18 @@ static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, doubl
     if (st != GSL_SUCCESS) {
         if (x->bad)
             return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: singular mass matrix of (%s)",
-                           *t, x->after ? "14)-(15" : "12)-(13");
+                           *t, x->stated ? "the stated model" : x->after ? "14)-(15" : "12)-(13");
         return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: %s (GSL status %d)%s",
                        *t, gsl_strerror(st), st, st == GSL_EMAXITER ? "; raise --max-steps or loosen --tol" : "");
     }
-    for (int i = 0; i < 4; i++)
+    for (size_t i = 0; i < x->dim; i++)
         if (!gsl_finite(y[i]))
             return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: non-finite state", *t);
     return 0;
 }
 
-int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
-                 double (*out)[4], sv_integ_stats *stats, sv_error *err)
+int sv_integrate_modes(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
+                       double *out, sv_integ_stats *stats, sv_error *err)
 {
     const gsl_odeiv2_step_type *T = step_type(o->stepper);
     if (!T)
@@ -116,8 +129,17 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
     ode_ctx x;
     memset(&x, 0, sizeof x);
     sv_model_init(&x.m, c);
-    gsl_odeiv2_system sys = {rhs, jac, 4, &x};
-    double y[4] = {c->psi_init, c->dpsi_init, c->u_init, c->du_init};
+    int modes = o->modes > 1 ? o->modes : 1;
+    if (o->model == SV_EOM_PAPER && modes > 1)
+        return sv_fail(err, NULL, 0, "--modes", "more than one mode needs --model full");
+    if (o->model != SV_EOM_PAPER) {
+        if (sv_stated_init(&x.st, c, o->model, modes, err))
+            return -1;
+        x.stated = 1;
+    }
+    x.dim = 2 + 2 * (size_t)modes;
+    gsl_odeiv2_system sys = {rhs, jac, x.dim, &x};
+    double y[SV_STATE_MAX] = {c->psi_init, c->dpsi_init, c->u_init, c->du_init};
     double t = 0.0;
     double h0 = GSL_MIN_DBL(1e-3, c->dtheta / 100);
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
@@ -145,7 +167,7 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
         }
         rc = advance(d, &x, &t, tj, y, err);
         if (rc == 0)
-            memcpy(out[j], y, sizeof y);
+            memcpy(out + j * x.dim, y, x.dim * sizeof *y);
     }
     steps += d->e->count;
     failed += d->e->failed_steps;
@@ -157,4 +179,12 @@ int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, 
         stats->jac = x.jac;
     }
     return rc;
+}
+
+int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
+                 double (*out)[4], sv_integ_stats *stats, sv_error *err)
+{
+    if (o->modes > 1)
+        return sv_fail(err, NULL, 0, "--modes", "this command takes one mode");
+    return sv_integrate_modes(c, o, theta, n, &out[0][0], stats, err);
 }

@@ -3,7 +3,10 @@
  *
  * Contract: sv_integrate starts from the case's initial state at theta = 0
  * and returns the state {psi, psi', u, u'} at each requested theta (ascending,
- * >= 0).  (12)-(13) are integrated on [0, Dtheta] and (14)-(15) after it;
+ * >= 0).  opts->model picks the equations (params.h): paper (12)-(15)
+ * (eom.h), derived or full (stated.h); sv_integrate_modes integrates the full
+ * model with opts->modes = 1..4 modes, state {psi, psi', u1, u1', u2, ...}
+ * (higher modes start at rest).  (12)-(13) are integrated on [0, Dtheta] and (14)-(15) after it;
  * the integration is split at theta = Dtheta so that no step crosses the end
  * of the slew.  Absolute and relative tolerance are both opts->tol.  Any
  * driver failure or non-finite state is an error naming theta and the GSL
@@ -19,6 +22,8 @@ typedef struct {
     const char *stepper; /* a GSL stepper name, see sv_stepper_name; NULL: rk8pd */
     double tol;          /* default 1e-10 */
     unsigned long max_steps; /* per phase; 0: SV_DEFAULT_MAX_STEPS */
+    sv_eom_kind model;   /* SV_EOM_PAPER (0, default), SV_EOM_DERIVED, SV_EOM_FULL */
+    int modes;           /* modes of SV_EOM_FULL; 0 or 1: one */
 } sv_integ_opts;
 
 #define SV_DEFAULT_MAX_STEPS 10000000UL
@@ -46,5 +51,9 @@ const char *sv_stepper_name(size_t i);
 
 int sv_integrate(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
                  double (*out)[4], sv_integ_stats *stats, sv_error *err);
+
+/* Any model and number of modes: out holds n rows of 2 + 2 N values. */
+int sv_integrate_modes(const sv_case *c, const sv_integ_opts *o, const double *theta, size_t n,
+                       double *out, sv_integ_stats *stats, sv_error *err);
 
 #endif

@@ -108,3 +108,22 @@ void sv_buf_state_table(sv_buf *b, const double *theta, double (*y)[4], size_t n
     for (size_t j = 0; j < n; j++)
         sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", theta[j], y[j][0], y[j][1], y[j][2], y[j][3]);
 }
+
+void sv_buf_modes_table(sv_buf *b, const double *theta, const double *y, size_t n, int modes)
+{
+    if (modes <= 1) {
+        sv_buf_state_table(b, theta, (double (*)[4])(void *)y, n);
+        return;
+    }
+    sv_buf_puts(b, "# theta psi dpsi");
+    for (int j = 1; j <= modes; j++)
+        sv_buf_printf(b, " u%d du%d", j, j);
+    sv_buf_puts(b, "\n");
+    size_t d = 2 + 2 * (size_t)modes;
+    for (size_t r = 0; r < n; r++) {
+        sv_buf_printf(b, "%.17g", theta[r]);
+        for (size_t i = 0; i < d; i++)
+            sv_buf_printf(b, "\t%.17g", y[r * d + i]);
+        sv_buf_puts(b, "\n");
+    }
+}

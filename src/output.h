@@ -31,5 +31,8 @@ int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err);
 
 /* The state table "# theta psi dpsi u du", 17 significant digits. */
 void sv_buf_state_table(sv_buf *b, const double *theta, double (*y)[4], size_t n);
+/* modes = 1: the same table; else "# theta psi dpsi u1 du1 u2 du2 ...",
+   y rows of 2 + 2 modes values. */
+void sv_buf_modes_table(sv_buf *b, const double *theta, const double *y, size_t n, int modes);
 
 #endif

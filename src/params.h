@@ -11,6 +11,20 @@
 
 typedef enum { SV_RAD_PAPER = 0, SV_RAD_EXACT = 1 } sv_radians_mode;
 
+/* Which equations of motion (--model):
+ *   paper   (12)-(15) as printed (eom.c), the default;
+ *   derived the Lagrange equations of the model Sections 2-3 state, to the
+ *           paper's order in u (T and V to first order, plus u'^2 and the
+ *           strain energy) -- derived by derive/derive.py, coded in stated.c;
+ *   full    the same model with every term of T and V (no truncation in u),
+ *           N = 1..4 cantilever modes. */
+typedef enum { SV_EOM_PAPER = 0, SV_EOM_DERIVED = 1, SV_EOM_FULL = 2 } sv_eom_kind;
+
+/* "paper", "derived", "full". */
+const char *sv_eom_kind_name(sv_eom_kind k);
+/* Returns 0 and sets *k if name is one of the three, else -1. */
+int sv_eom_kind_parse(const char *name, sv_eom_kind *k);
+
 typedef struct {
     char title[SV_TITLE_MAX];
     double eps;      /* epsilon = m1/m0 */

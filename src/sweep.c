@@ -119,7 +119,7 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         return;
     }
     sv_comparison cmp;
-    sv_integ_opts io = {"rk8pd", 1e-10, 0};
+    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0};
     if (sv_solve(&c, NULL, s, &e)) {
         /* the quantity named in the message, without spaces */
         char q[64] = "degenerate";

@@ -198,7 +198,7 @@ int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err)
     head(&t, "(51)", "closed form during the slew", "The free modes with linearly varying amplitudes and shifted frequencies, plus the forced terms.",
          "The free modes with linearly varying amplitudes and shifted frequencies, plus the forced terms ($\\psi$ total pitch).");
     forms(&t, s, 0);
-    sv_integ_opts io = {"rk8pd", 1e-10, 0};
+    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0};
     sv_comparison cmp;
     if (sv_compare(s, &io, c->dtheta, 401, 0, &cmp, err))
         return -1;

@@ -36,9 +36,9 @@ int main(void)
                 return 1;
             }
             double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
-            sv_integ_opts ref = {"rkck", 1e-13, 0};
+            sv_integ_opts ref = {.stepper = "rkck", .tol = 1e-13, .max_steps = 0};
             sv_integrate(&c, &ref, t, 2, yr, NULL, &e);
-            sv_integ_opts o = {steppers[s], SV_DEFAULT_TOL, 0};
+            sv_integ_opts o = {.stepper = steppers[s], .tol = SV_DEFAULT_TOL, .max_steps = 0};
             sv_integ_stats st;
             const int reps = 20;
             double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
@@ -63,12 +63,12 @@ int main(void)
         sv_error e1;
         sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c1, &e1);
         double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
-        sv_integ_opts ref = {"rkck", 1e-13, 0};
+        sv_integ_opts ref = {.stepper = "rkck", .tol = 1e-13, .max_steps = 0};
         sv_integrate(&c1, &ref, t, 2, yr, NULL, &e1);
         printf("work-precision, case 1, one orbit:\n%-8s %7s %9s %10s %12s\n", "stepper", "tol", "rhs", "cpu_ms", "end_err");
         for (int st = 0; st < 3; st++)
             for (int ex = 6; ex <= 12; ex++) {
-                sv_integ_opts o = {steppers[st], pow(10.0, -ex), 0};
+                sv_integ_opts o = {.stepper = steppers[st], .tol = pow(10.0, -ex), .max_steps = 0};
                 sv_integ_stats ss;
                 double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
                 for (int r = 0; r < 10; r++)

@@ -156,7 +156,7 @@ int main(void)
         static double t[NP], yn[NP][4];
         for (int j = 0; j < NP; j++)
             t[j] = M_PI / 6 * j / (NP - 1);
-        sv_integ_opts o = {"rk8pd", 1e-11, 0};
+        sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-11, .max_steps = 0};
         sv_integrate(&C, &o, t, NP, yn, NULL, &e);
         double mx[2][2] = {{0, 0}, {0, 0}}, rms[2] = {0, 0}, lmx[2] = {0, 0}, lmxa = 0;
         int nd = 0;

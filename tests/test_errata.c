@@ -87,7 +87,7 @@ static void u1_case(int k, double printed_slope, double printed_freq)
     static double th[NP], yn[NP][4];
     for (int j = 0; j < NP; j++)
         th[j] = c.dtheta * j / (NP - 1);
-    sv_integ_opts o = {"rk8pd", 1e-11, 0};
+    sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-11, .max_steps = 0};
     sv_integrate(&c, &o, th, NP, yn, NULL, &e);
     double m_ours = 0, m_printed = 0;
     for (int j = 0; j < NP; j++) {
@@ -207,7 +207,7 @@ int main(void)
         static double t[NP], y[NP][4];
         for (int j = 0; j < NP; j++)
             t[j] = C1.dtheta + (2 * M_PI - C1.dtheta) * j / (NP - 1);
-        sv_integ_opts o = {"rk8pd", 1e-11, 0};
+        sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-11, .max_steps = 0};
         if (sv_integrate(&C1, &o, t, NP, y, NULL, &err) == 0) {
             double mean = 0;
             for (int j = 0; j < NP; j++)

@@ -10,7 +10,7 @@
 
 static void run(const sv_case *c, const char *st, double tol, double end, double (*y)[4], double *t)
 {
-    sv_integ_opts o = {st, tol, 0};
+    sv_integ_opts o = {.stepper = st, .tol = tol, .max_steps = 0};
     sv_error e;
     for (int j = 0; j < N; j++)
         t[j] = end * j / (N - 1);
@@ -41,7 +41,7 @@ int main(void)
     sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e);
     {
         double te[2] = {0, 2 * M_PI}, yr[2][4], ye[2][4];
-        sv_integ_opts o = {"rk8pd", 1e-14, 0};
+        sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-14, .max_steps = 0};
         sv_integrate(&c, &o, te, 2, yr, NULL, &e);
         double prev = 1;
         const double tols[] = {1e-6, 1e-8, 1e-10, 1e-12};
@@ -96,7 +96,7 @@ int main(void)
         {
             const double h = 1e-7;
             double tc[3] = {c.dtheta - h, c.dtheta, c.dtheta + h}, yc[3][4];
-            sv_integ_opts o = {"rk8pd", 1e-13, 0};
+            sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-13, .max_steps = 0};
             sv_integrate(&c, &o, tc, 3, yc, NULL, &e);
             sv_model mm;
             sv_model_init(&mm, &c);

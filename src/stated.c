@@ -1,0 +1,161 @@
+/* stated.c -- the Lagrange equations of the stated model (see stated.h). */
+#include "stated.h"
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_math.h>
+#include <string.h>
+
+int sv_stated_init(sv_stated *s, const sv_case *c, sv_eom_kind kind, int n, sv_error *err)
+{
+    memset(s, 0, sizeof *s);
+    if (kind != SV_EOM_DERIVED && kind != SV_EOM_FULL)
+        return sv_fail(err, NULL, 0, "--model", "the stated model is 'derived' or 'full'");
+    if (kind == SV_EOM_DERIVED && n != 1)
+        return sv_fail(err, NULL, 0, "--modes", "--model derived has one mode; use --model full for %d", n);
+    if (sv_modes_init(&s->modes, n, err))
+        return -1;
+    s->kind = kind;
+    s->n = n;
+    s->full = kind == SV_EOM_FULL;
+    s->e = c->eps;
+    s->el = c->eps_l;
+    s->mu = c->eps / (1 + c->eps);
+    s->e3 = 1.0 / 3.0 - s->mu / 4.0;   /* int xi^2 - mu (int xi)^2 */
+    s->c = 0.5;                          /* 1/Psi_1(1): u = tip deflection / l */
+    s->J01 = c->J01;
+    s->J02 = c->J02;
+    s->J03 = c->J03;
+    for (int j = 0; j < n; j++) {
+        s->b1[j] = s->modes.beta1[j];
+        s->e4[j] = s->modes.beta2[j] - s->mu * s->modes.beta1[j] / 2.0;
+        double r = c->r_v * gsl_pow_2(s->modes.lambda[j] / s->modes.lambda[0]);
+        s->rv2[j] = r * r;
+    }
+    return 0;
+}
+
+typedef struct {
+    double co, s, om, W, B1, B1d, E4, Q, Qd, E, D, S11, S12, S22;
+} terms;
+
+static void common(const sv_stated *s, double a, double da, const double *y, terms *t)
+{
+    const double mu = s->mu, el = s->el, e = s->e, c = s->c, k = s->full;
+    t->co = cos(a);
+    t->s = sin(a);
+    t->om = 1 + y[1];
+    t->W = t->om + da;
+    t->B1 = t->B1d = t->E4 = t->Q = t->Qd = 0;
+    for (int j = 0; j < s->n; j++) {
+        double u = y[2 + 2 * j], du = y[3 + 2 * j];
+        t->B1 += s->b1[j] * u;
+        t->B1d += s->b1[j] * du;
+        t->E4 += s->e4[j] * u;
+        t->Q += u * u;
+        t->Qd += u * du;
+    }
+    double q2 = k * e * el * el * c * c * (t->Q - mu * t->B1 * t->B1);
+    t->E = mu * el * (t->co / 2 - c * t->s * t->B1);
+    t->D = e * el * el * s->e3 + q2;
+    t->S11 = mu * (t->co * t->co + el * t->co) + e * el * el * s->e3;
+    t->S12 = mu * (-t->s * t->co - el * t->s / 2 + el * c * t->co * t->B1) + e * el * el * c * t->E4;
+    t->S22 = mu * (t->s * t->s - 2 * el * c * t->s * t->B1) + q2;
+}
+
+/* M_psi,j = G_j + H_j (also dS12/du_j) */
+static double Mpj(const sv_stated *s, const terms *t, int j)
+{
+    return s->mu * s->el * s->c * t->co * s->b1[j] + s->e * s->el * s->el * s->c * s->e4[j];
+}
+
+static double Kjk(const sv_stated *s, int j, int k)
+{
+    return s->e * s->el * s->el * s->c * s->c * ((j == k) - s->mu * s->b1[j] * s->b1[k]);
+}
+
+/* unscaled: every row over m0 L^2 Omega^2 */
+static void raw_parts(const sv_stated *s, double a, double da, double dda, const double *y, double *M, double *R)
+{
+    const double mu = s->mu, el = s->el, e = s->e, c = s->c, k = s->full;
+    const int n = s->n, d = n + 1;
+    terms t;
+    common(s, a, da, y, &t);
+    const double psi = y[0], phi = psi + a, s2f = sin(2 * phi), c2f = cos(2 * phi);
+    /* psi: d/dtheta dT/dpsi' + dV/dpsi = 0 */
+    M[0] = s->J03 + mu + 2 * t.E + t.D;
+    double Ed = -mu * el * (t.s / 2 + c * t.co * t.B1) * da - mu * el * c * t.s * t.B1d;
+    double Dd = k * 2 * e * el * el * c * c * (t.Qd - mu * t.B1 * t.B1d);
+    double Gd = -mu * el * c * t.s * da * t.B1d;
+    R[0] = (t.E + t.D) * dda + Ed * (t.om + t.W) + Dd * t.W + Gd
+         - 1.5 * (s->J01 - s->J02) * sin(2 * psi) + 1.5 * (t.S11 - t.S22) * s2f + 3 * t.S12 * c2f;
+    for (int j = 0; j < n; j++) {
+        double mp = Mpj(s, &t, j), u = y[2 + 2 * j];
+        double uq = k * e * el * el * c * c * (u - mu * t.B1 * s->b1[j]); /* from Q - mu B1^2 */
+        double d22 = -2 * mu * el * c * t.s * s->b1[j] + 2 * uq;
+        M[j + 1] = M[(j + 1) * d] = mp;
+        for (int kk = 0; kk < n; kk++)
+            M[(j + 1) * d + kk + 1] = Kjk(s, j, kk);
+        R[j + 1] = e * el * el * c * s->e4[j] * dda + t.om * t.om * mu * el * c * t.s * s->b1[j]
+                 - t.W * t.W * uq + e * el * el * c * c * s->rv2[j] * u
+                 + 0.75 * d22 * c2f + 1.5 * mp * s2f - 0.25 * d22;
+    }
+}
+
+void sv_stated_parts(const sv_stated *s, double a, double da, double dda, const double *y, double *M, double *R)
+{
+    raw_parts(s, a, da, dda, y, M, R);
+    const int d = s->n + 1;
+    const double f = 2 / (s->e * s->el); /* the scaling of (13) */
+    for (int i = 1; i < d; i++) {
+        R[i] *= f;
+        for (int j = 0; j < d; j++)
+            M[i * d + j] *= f;
+    }
+}
+
+int sv_stated_acc(const sv_stated *s, double a, double da, double dda, const double *y, double *acc)
+{
+    const int d = s->n + 1;
+    double M[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], R[SV_MODES_MAX + 1];
+    raw_parts(s, a, da, dda, y, M, R);
+    for (int i = 0; i < d; i++)
+        R[i] = -R[i];
+    size_t pd[SV_MODES_MAX + 1];
+    gsl_permutation p = {(size_t)d, pd};
+    gsl_matrix_view mv = gsl_matrix_view_array(M, (size_t)d, (size_t)d);
+    gsl_vector_view rv = gsl_vector_view_array(R, (size_t)d);
+    gsl_vector_view av = gsl_vector_view_array(acc, (size_t)d);
+    int sg;
+    if (gsl_linalg_LU_decomp(&mv.matrix, &p, &sg))
+        return -1;
+    double det = gsl_linalg_LU_det(&mv.matrix, sg);
+    if (!gsl_finite(det) || fabs(det) <= 1e-300)
+        return -1;
+    if (gsl_linalg_LU_solve(&mv.matrix, &p, &rv.vector, &av.vector))
+        return -1;
+    return 0;
+}
+
+double sv_stated_jacobi(const sv_stated *s, double a, const double *y)
+{
+    const int n = s->n;
+    terms t;
+    common(s, a, 0.0, y, &t);
+    const double psi = y[0], phi = psi + a, dpsi = y[1], om = t.om;
+    double Gu = 0, uKu = 0, pu = 0, Vs = 0;
+    for (int j = 0; j < n; j++) {
+        double dj = y[3 + 2 * j], mp = Mpj(s, &t, j), Ku = 0;
+        for (int k = 0; k < n; k++)
+            Ku += Kjk(s, j, k) * y[3 + 2 * k];
+        Gu += mp * dj;
+        uKu += dj * Ku;
+        pu += dj * (om * mp + Ku);
+        Vs += s->rv2[j] * y[2 + 2 * j] * y[2 + 2 * j];
+    }
+    double I = s->J03 + s->mu + 2 * t.E + t.D;
+    double T = 0.5 * I * om * om + om * Gu + 0.5 * uKu;
+    double ppsi = I * om + Gu;
+    double V = 0.75 * (s->J01 - s->J02) * cos(2 * psi) - 0.75 * (t.S11 - t.S22) * cos(2 * phi)
+             + 1.5 * t.S12 * sin(2 * phi) - 0.25 * (t.S11 + t.S22)
+             + 0.5 * s->e * s->el * s->el * s->c * s->c * Vs;
+    return dpsi * ppsi + pu - T + V;
+}
