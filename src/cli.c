@@ -129,7 +129,8 @@ static const char help_tail[] =
 static const char help_integrate[] =
     "usage: slewvop integrate CASE.ini [--radians paper|exact]\n"
     "         [--to slew|twelfth|orbit|THETA] [--points N] [--tol T]\n"
-    "         [--stepper rk8pd|rkf45|rkck|msadams|msbdf] [-o FILE]\n"
+    "         [--stepper rk8pd|rkf45|rkck|msadams|msbdf] [--model paper|derived|full]\n"
+    "         [--modes N] [-o FILE]\n"
     "\n"
     "Integrates the exact equations (12)-(13) during the slew and (14)-(15)\n"
     "after it with GSL's gsl_odeiv2 driver, split at theta = Delta theta.\n"
@@ -148,7 +149,15 @@ static const char help_integrate[] =
     "  --max-steps N          step budget per phase (default 1e7); past it the\n"
     "                         integration fails with a message\n"
     "  --stats                print 'slewvop: stats: steps N failed N rhs N jac N'\n"
-    "                         on stderr (the integrator's work)\n";
+    "                         on stderr (the integrator's work)\n"
+    "  --model M              the equations: paper ((12)-(15) as printed, default),\n"
+    "                         derived (the Lagrange equations of the model the\n"
+    "                         paper states, to its order in u; derive/README.md)\n"
+    "                         or full (the same model, every term in u)\n"
+    "  --modes N              cantilever modes of --model full, 1..4 (default 1);\n"
+    "                         columns '# theta psi dpsi u1 du1 u2 du2 ...' (N > 1;\n"
+    "                         modes 2..N start at rest); tip deflection/l =\n"
+    "                         u1 - u2 + u3 - u4\n";
 
 static const char help_solve[] =
     "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex]\n"
@@ -171,6 +180,11 @@ static const char help_solve[] =
     "                  amplitudes and phases frozen, linear omega) or the full\n"
     "                  theta-derivative of (51).  Also for analytic, check,\n"
     "                  compare, trace.\n"
+    "  --model paper|derived\n"
+    "                  the equations the closed form is built on: (12)-(15) as\n"
+    "                  printed (default) or the derived equations of the stated\n"
+    "                  model (derive/README.md); 'full' has no closed form.\n"
+    "                  Also for analytic and trace.\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
 static const char help_analytic[] =
@@ -204,7 +218,11 @@ static const char help_compare[] =
     "(default twelfth): for psi and u the max and RMS error, the max during and\n"
     "after the slew, the response amplitude (half the peak-to-peak of the\n"
     "numerical response) and max/amplitude.  --format tsv writes the series\n"
-    "'# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for plotting.\n";
+    "'# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for plotting.\n"
+    "  --model paper|derived|full  the equations: the closed form and numerics of\n"
+    "                  (12)-(15) (paper, default), of the derived equations\n"
+    "                  (derived), or the derived closed form against the numerics\n"
+    "                  of the full model (full)\n";
 
 static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex] [-o FILE]\n"

@@ -46,7 +46,8 @@ static int quad(gsl_integration_workspace *w, integrand *q, double *out)
 {
     gsl_function F = {integ_f, q};
     double er;
-    return gsl_integration_qag(&F, 0.0, 1.0, 1e-15, 1e-14, 200, GSL_INTEG_GAUSS61, w, out, &er);
+    int st = gsl_integration_qag(&F, 0.0, 1.0, 1e-14, 1e-13, 200, GSL_INTEG_GAUSS61, w, out, &er);
+    return st == GSL_SUCCESS || (st == GSL_EROUND && er < 1e-13) ? 0 : st;
 }
 
 int sv_modes_init(sv_modes *m, int n, sv_error *err)
