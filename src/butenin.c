@@ -458,7 +458,7 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
 {
     memset(s, 0, sizeof *s);
     if (o && o->model != SV_EOM_PAPER)
-        return sv_fail(err, NULL, 0, "--model", "no closed form for the %s model yet", sv_eom_kind_name(o->model));
+        return sv_fail(err, NULL, 0, "--model", "no closed form for this model yet");
     s->c = *c;
     if (o)
         s->opts = *o;
