@@ -1,6 +1,7 @@
 /* caseini.c -- strict INI reader for case files (see caseini.h). */
 #include "caseini.h"
 #include "casekeys.h"
+#include "physical.h"
 #include "textfile.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
@@ -15,7 +16,8 @@ typedef struct {
     int is_deg;
 } field;
 
-static const char *sections[] = {"case", "spacecraft", "slew", "initial"};
+enum { S_CASE, S_SPACECRAFT, S_SLEW, S_INITIAL, S_PHYSICAL, S_N };
+static const char *sections[S_N] = {"case", "spacecraft", "slew", "initial", "physical"};
 
 static char *trim(char *s)
 {
@@ -54,6 +56,12 @@ static int parse_value(const char *name, int line, const sv_case_key *k, field *
             f->is_deg = 0;
         else
             return sv_fail(err, name, line, k->name, "unknown unit '%s' (expected deg or rad)", end);
+    } else if (k->unit != SV_UNIT_NONE) {
+        const char *un = sv_unit_name(k->unit);
+        if (*end == '\0')
+            return sv_fail(err, name, line, k->name, "missing unit: write '%s %s'", v, un);
+        if (strcmp(end, un) != 0)
+            return sv_fail(err, name, line, k->name, "unknown unit '%s' (expected %s)", end, un);
     } else if (*end != '\0') {
         return sv_fail(err, name, line, k->name, "unexpected text '%s' after the number", end);
     }
@@ -81,13 +89,60 @@ int sv_case_validate(const char *name, const sv_case *c, sv_error *err)
     return 0;
 }
 
+/* [physical] -> the nondimensional set (physical.h), errors at the line of
+   the physical key at fault. */
+static int from_physical(const char *name, const field fp[SV_NPHYSKEYS], sv_case *c, sv_error *err)
+{
+    sv_physical p;
+    memset(&p, 0, sizeof p);
+    for (int i = 0; i < SV_NPHYSKEYS; i++)
+        if (fp[i].line)
+            *(double *)((char *)&p + sv_physical_keys[i].field) = fp[i].value;
+    p.f1_given = fp[SV_PHYS_F1].line != 0;
+    sv_physical_derived d;
+    const char *key;
+    char why[300];
+    if (sv_physical_to_case(&p, c, &d, &key, why, sizeof why)) {
+        int bl = 0;
+        for (int i = 0; i < SV_NPHYSKEYS; i++)
+            if (strcmp(sv_physical_keys[i].name, key) == 0)
+                bl = fp[i].line;
+        return sv_fail(err, name, bl, key, "%s", why);
+    }
+    return 0;
+}
+
+/* A nondimensional value out of range that came from [physical]: name the
+   physical key it comes from and the definition. */
+static int physical_range_error(const char *name, const field fp[SV_NPHYSKEYS], const sv_case_key *bad,
+                                const char *why, sv_error *err)
+{
+    static const struct { const char *nd, *ph, *def; } from[] = {
+        {"epsilon", "m1", "epsilon = m1/m0"}, {"length_ratio", "beam_length", "eps_l = l/L"},
+        {"r_v", NULL, "r_v = omega1/Omega"}, {"J01", "J01", "J~01 = J01/(m0 L^2)"},
+        {"J02", "J02", "J~02 = J02/(m0 L^2)"}, {"J03", "J03", "J~03 = J03/(m0 L^2)"},
+    };
+    const char *ph = bad->name, *def = "";
+    for (size_t i = 0; i < sizeof from / sizeof from[0]; i++)
+        if (strcmp(from[i].nd, bad->name) == 0) {
+            def = from[i].def;
+            ph = from[i].ph ? from[i].ph : fp[SV_PHYS_F1].line ? "clamped_frequency" : "EI";
+        }
+    int bl = 0;
+    for (int i = 0; i < SV_NPHYSKEYS; i++)
+        if (strcmp(sv_physical_keys[i].name, ph) == 0)
+            bl = fp[i].line;
+    return sv_fail(err, name, bl, ph, "gives %s: %s", def, why);
+}
+
 int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mode mode,
                   sv_case *c, sv_error *err)
 {
-    field f[SV_NCASEKEYS];
+    field f[SV_NCASEKEYS], fp[SV_NPHYSKEYS];
     memset(f, 0, sizeof f);
+    memset(fp, 0, sizeof fp);
     memset(c, 0, sizeof *c);
-    int sec = -1, sec_line[4] = {0, 0, 0, 0}, title_line = 0;
+    int sec = -1, sec_line[S_N] = {0}, title_line = 0;
     int lineno = 0;
     size_t pos = 0;
     char buf[1024];
@@ -127,13 +182,17 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             s[m - 1] = '\0';
             char *nm = trim(s + 1);
             sec = -1;
-            for (int i = 0; i < 4; i++)
+            for (int i = 0; i < S_N; i++)
                 if (strcmp(nm, sections[i]) == 0)
                     sec = i;
             if (sec < 0)
-                return sv_fail(err, name, lineno, nm, "unknown section (expected case, spacecraft, slew or initial)");
+                return sv_fail(err, name, lineno, nm, "unknown section (expected case, spacecraft or physical, slew, initial)");
             if (sec_line[sec])
                 return sv_fail(err, name, lineno, nm, "duplicate section (first at line %d)", sec_line[sec]);
+            int other = sec == S_PHYSICAL ? S_SPACECRAFT : sec == S_SPACECRAFT ? S_PHYSICAL : -1;
+            if (other >= 0 && sec_line[other])
+                return sv_fail(err, name, lineno, nm, "[%s] was given at line %d: give [spacecraft] or [physical], not both",
+                               sections[other], sec_line[other]);
             sec_line[sec] = lineno;
             continue;
         }
@@ -157,33 +216,58 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             snprintf(c->title, sizeof c->title, "%s", val);
             continue;
         }
-        const sv_case_key *k = sv_case_key_find(key);
+        const sv_case_key *k = NULL;
+        field *fk = NULL;
+        if (sec == S_PHYSICAL) {
+            for (int i = 0; i < SV_NPHYSKEYS; i++)
+                if (strcmp(sv_physical_keys[i].name, key) == 0)
+                    k = &sv_physical_keys[i], fk = &fp[i];
+        } else {
+            k = sv_case_key_find(key);
+            fk = k ? &f[k - sv_case_keys] : NULL;
+        }
         if (!k || strcmp(k->section, sections[sec]) != 0)
             return sv_fail(err, name, lineno, key, "unknown key in [%s]", sections[sec]);
-        field *fk = &f[k - sv_case_keys];
         if (fk->line)
             return sv_fail(err, name, lineno, key, "duplicate key (first at line %d)", fk->line);
         fk->line = lineno;
         if (parse_value(name, lineno, k, fk, val, err))
             return -1;
     }
-    for (int i = 0; i < SV_NCASEKEYS; i++) {
-        const sv_case_key *k = &sv_case_keys[i];
-        if (!f[i].line) {
+    int phys = sec_line[S_PHYSICAL] != 0;
+    const field *ei = &fp[SV_PHYS_EI], *f1 = &fp[SV_PHYS_F1];
+    if (phys && ei->line && f1->line)
+        return sv_fail(err, name, ei->line > f1->line ? ei->line : f1->line,
+                       ei->line > f1->line ? "EI" : "clamped_frequency",
+                       "give EI or clamped_frequency, not both (the other follows from it)");
+    if (phys && !ei->line && !f1->line)
+        return sv_fail(err, name, sec_line[S_PHYSICAL], "EI", "missing required key in [physical] (or clamped_frequency)");
+    for (int i = 0; i < SV_NCASEKEYS + SV_NPHYSKEYS; i++) {
+        int isp = i >= SV_NCASEKEYS, j = isp ? i - SV_NCASEKEYS : i;
+        const sv_case_key *k = isp ? &sv_physical_keys[j] : &sv_case_keys[j];
+        int needed = isp ? phys && j != SV_PHYS_EI && j != SV_PHYS_F1
+                         : !(phys && strcmp(k->section, "spacecraft") == 0);
+        if (needed && !(isp ? fp : f)[j].line) {
             int sl = 0;
-            for (int s2 = 0; s2 < 4; s2++)
+            for (int s2 = 0; s2 < S_N; s2++)
                 if (strcmp(sections[s2], k->section) == 0)
                     sl = sec_line[s2];
             return sv_fail(err, name, sl ? sl : (lineno ? lineno : 1), k->name, "missing required key in [%s]", k->section);
         }
     }
     for (int i = 0; i < SV_NCASEKEYS; i++)
-        sv_case_key_set(c, &sv_case_keys[i], f[i].value, f[i].is_deg, mode);
+        if (f[i].line)
+            sv_case_key_set(c, &sv_case_keys[i], f[i].value, f[i].is_deg, mode);
+    if (phys && from_physical(name, fp, c, err))
+        return -1;
     /* range checks, with the line of the offending key */
     const sv_case_key *bad;
     char why[200];
-    if (check_ranges(c, &bad, why, sizeof why))
+    if (check_ranges(c, &bad, why, sizeof why)) {
+        if (phys && strcmp(bad->section, "spacecraft") == 0)
+            return physical_range_error(name, fp, bad, why, err);
         return sv_fail(err, name, f[bad - sv_case_keys].line, bad->name, "%s", why);
+    }
     return 0;
 }
 

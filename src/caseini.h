@@ -3,9 +3,14 @@
  * Format (see cases/case1.ini):
  *   [case]       title = TEXT                          (optional)
  *   [spacecraft] epsilon, length_ratio, r_v, J01, J02, J03
+ *   or
+ *   [physical]   m0, m1 (kg), hinge_offset, beam_length (m), J01, J02, J03
+ *                (kg m^2), EI (N m^2) or clamped_frequency (Hz), altitude
+ *                (km); each value with its unit, converted by physical.h
  *   [slew]       alpha0, delta_alpha, delta_theta      (each with deg|rad)
  *   [initial]    psi (deg|rad), dpsi, u, du
- * Comments start with ';' or '#'.  Every key except title is required.
+ * Comments start with ';' or '#'.  Every key except title is required
+ * (in [physical] one of EI, clamped_frequency; not both sections).
  * Unknown sections or keys, duplicates, empty values, trailing garbage,
  * non-finite numbers, missing or wrong units and out-of-range values are
  * errors "FILE:LINE: KEY: reason".  Degree values are converted with

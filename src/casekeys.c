@@ -22,6 +22,27 @@ const sv_case_key sv_case_keys[SV_NCASEKEYS] = {
     {"du", "initial", SV_UNIT_NONE, F(du_init), SV_NO_DEG, -1000.0, 1000.0, 0},
 };
 
+#define P(x) offsetof(sv_physical, x)
+
+const sv_case_key sv_physical_keys[SV_NPHYSKEYS] = {
+    {"m0", "physical", SV_UNIT_KG, P(m0), SV_NO_DEG, 0, 0, 0},
+    {"m1", "physical", SV_UNIT_KG, P(m1), SV_NO_DEG, 0, 0, 0},
+    {"hinge_offset", "physical", SV_UNIT_M, P(L), SV_NO_DEG, 0, 0, 0},
+    {"beam_length", "physical", SV_UNIT_M, P(l), SV_NO_DEG, 0, 0, 0},
+    {"J01", "physical", SV_UNIT_KGM2, P(J0[0]), SV_NO_DEG, 0, 0, 0},
+    {"J02", "physical", SV_UNIT_KGM2, P(J0[1]), SV_NO_DEG, 0, 0, 0},
+    {"J03", "physical", SV_UNIT_KGM2, P(J0[2]), SV_NO_DEG, 0, 0, 0},
+    {"EI", "physical", SV_UNIT_NM2, P(EI), SV_NO_DEG, 0, 0, 0},
+    {"clamped_frequency", "physical", SV_UNIT_HZ, P(f1), SV_NO_DEG, 0, 0, 0},
+    {"altitude", "physical", SV_UNIT_KM, P(altitude), SV_NO_DEG, 0, 0, 0},
+};
+
+const char *sv_unit_name(sv_unit u)
+{
+    static const char *n[] = {"", "", "kg", "m", "kg m^2", "N m^2", "Hz", "km"};
+    return (unsigned)u < sizeof n / sizeof n[0] ? n[u] : "";
+}
+
 const sv_case_key *sv_case_key_find(const char *name)
 {
     for (int i = 0; i < SV_NCASEKEYS; i++)

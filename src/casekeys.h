@@ -12,7 +12,12 @@
 #include "params.h"
 #include <stddef.h>
 
-typedef enum { SV_UNIT_NONE, SV_UNIT_ANGLE } sv_unit;
+typedef enum { SV_UNIT_NONE, SV_UNIT_ANGLE, SV_UNIT_KG, SV_UNIT_M, SV_UNIT_KGM2, SV_UNIT_NM2, SV_UNIT_HZ,
+               SV_UNIT_KM } sv_unit;
+
+/* The one spelling of a physical unit ("kg", "m", "kg m^2", "N m^2", "Hz",
+   "km"); "" for SV_UNIT_NONE and SV_UNIT_ANGLE. */
+const char *sv_unit_name(sv_unit u);
 
 #define SV_NO_DEG ((size_t)-1)
 
@@ -28,6 +33,17 @@ typedef struct {
 
 extern const sv_case_key sv_case_keys[];
 #define SV_NCASEKEYS 13
+
+/* The keys of a [physical] section (issue 11 section 5), in file order:
+ * m0, m1, hinge_offset, beam_length, J01, J02, J03, EI, clamped_frequency,
+ * altitude; each written with its unit, filling the sv_physical field at
+ * `field` (lo, hi unused: physical.h checks them, then the nondimensional
+ * set they give is checked against sv_case_keys[]).  One of EI and
+ * clamped_frequency is given. */
+extern const sv_case_key sv_physical_keys[];
+#define SV_NPHYSKEYS 10
+#define SV_PHYS_EI 7
+#define SV_PHYS_F1 8
 
 /* The key called name, or NULL. */
 const sv_case_key *sv_case_key_find(const char *name);

@@ -244,6 +244,18 @@ static const char help_sweep[] =
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n";
 
+static const char help_params[] =
+    "usage: slewvop params CASE.ini [--format text|json] [-o FILE]\n"
+    "\n"
+    "Prints the nondimensional set of Section 3 that the case stands for:\n"
+    "epsilon = m1/m0, eps_l = l/L, J~0i = J0i/(m0 L^2), r_v = omega1/Omega (the\n"
+    "clamped beam's first frequency over the orbit rate), eps3, eps4, beta1,\n"
+    "beta2.  For a case file with [physical] (m0, m1 in kg, hinge_offset L and\n"
+    "beam_length l in m, J01..J03 in kg m^2, EI in N m^2 or clamped_frequency in\n"
+    "Hz, altitude in km; Earth's mu) also the physical values, the orbit rate\n"
+    "and period, the slew's duration in seconds and what u means (tip\n"
+    "deflection = l u).  --format json: the same as one JSON object.\n";
+
 /* ---- options: each once ---- */
 
 static int parse_long(const char *s, long *v)
@@ -754,6 +766,21 @@ static int cmd_sweep(opts *o)
     return finish(o, &b);
 }
 
+/* ---- params ---- */
+
+static int cmd_params(opts *o)
+{
+    if (pick_format(o, "text", "text json"))
+        return 1;
+    sv_case c;
+    if (read_case(o, &c))
+        return 1;
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_print_params(&b, o->pos[0], &c, strcmp(o->format, "json") == 0);
+    return finish(o, &b);
+}
+
 /* ---- the commands table ---- */
 
 static const command commands[] = {
@@ -771,6 +798,8 @@ static const command commands[] = {
      "trace CASE.ini       the method step by step, for teaching", help_trace},
     {"sweep", cmd_sweep, 1, "--radians --vary -j -o",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
+    {"params", cmd_params, 1, "--radians --format -o",
+     "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},
     {NULL, NULL, 0, NULL, NULL, NULL},
 };
 

@@ -9,6 +9,19 @@
 
 #define SV_TITLE_MAX 256
 
+/* A spacecraft in physical units (a [physical] case file, issue 11 section 5);
+ * see physical.h for how the nondimensional set follows from it. */
+typedef struct {
+    int given;             /* 1: the case file gave [physical] (else all zero) */
+    double m0, m1;         /* central body and beam mass, kg */
+    double L, l;           /* hinge offset from the body's mass centre, beam length, m */
+    double J0[3];          /* J01, J02, J03 about the body's mass centre, kg m^2 */
+    double EI;             /* bending stiffness, N m^2 (given, or from f1) */
+    double f1;             /* clamped beam first frequency, Hz (given, or from EI) */
+    int f1_given;          /* 1: clamped_frequency was given, 0: EI */
+    double altitude;       /* circular orbit altitude, km */
+} sv_physical;
+
 typedef enum { SV_RAD_PAPER = 0, SV_RAD_EXACT = 1 } sv_radians_mode;
 
 /* Which equations of motion (--model):
@@ -38,6 +51,7 @@ typedef struct {
     /* alpha0, Delta alpha, Delta theta in degrees as the file wrote them (or
        converted exactly from rad), for the paper-format header */
     double alpha0_deg, dalpha_deg, dtheta_deg;
+    sv_physical phys; /* the physical values, when the file gave them */
 } sv_case;
 
 typedef struct {

@@ -1,6 +1,7 @@
 /* printer.c -- paper format, JSON and LaTeX output of a solution. */
 #include "printer.h"
 #include "casekeys.h"
+#include "physical.h"
 #include "terms.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
@@ -298,5 +299,93 @@ void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
             sv_buf_puts(b, u ? "\n" : "\\\\\n");
         }
         sv_buf_puts(b, "\\end{align*}\n");
+    }
+}
+/* ---------- the parameters of a case (slewvop params) ---------- */
+
+void sv_print_params(sv_buf *b, const char *file, const sv_case *c, int json)
+{
+    sv_consts k;
+    sv_consts_init(c, &k);
+    const sv_physical *p = &c->phys;
+    sv_physical_derived d = {0, 0, 0, sv_clamped_lambda1(), 0, 0};
+    if (p->given)
+        sv_physical_derive(p, &d);
+    if (json) {
+        sv_buf_puts(b, "{\n  \"case\": ");
+        jstr(b, file);
+        sv_buf_puts(b, ",\n  \"title\": ");
+        jstr(b, c->title);
+        sv_buf_puts(b, ",\n  \"nondimensional\": {");
+        jnum(b, "epsilon", c->eps, 1); jnum(b, "length_ratio", c->eps_l, 1); jnum(b, "r_v", c->r_v, 1);
+        jnum(b, "J01", c->J01, 1); jnum(b, "J02", c->J02, 1); jnum(b, "J03", c->J03, 1);
+        jnum(b, "eps3", k.eps3, 1); jnum(b, "eps4", k.eps4, 1); jnum(b, "beta1", k.beta1, 1);
+        jnum(b, "beta2", k.beta2, 0);
+        sv_buf_puts(b, "},\n  \"physical\": ");
+        if (!p->given) {
+            sv_buf_puts(b, "null");
+        } else {
+            sv_buf_puts(b, "{");
+            jnum(b, "m0", p->m0, 1); jnum(b, "m1", p->m1, 1); jnum(b, "hinge_offset", p->L, 1);
+            jnum(b, "beam_length", p->l, 1); jnum(b, "J01", p->J0[0], 1); jnum(b, "J02", p->J0[1], 1);
+            jnum(b, "J03", p->J0[2], 1); jnum(b, "EI", p->EI, 1); jnum(b, "clamped_frequency", p->f1, 1);
+            sv_buf_printf(b, "\"stiffness_given\": \"%s\", ", p->f1_given ? "clamped_frequency" : "EI");
+            jnum(b, "altitude", p->altitude, 1); jnum(b, "mu", SV_MU_EARTH, 1); jnum(b, "R_earth", SV_R_EARTH, 0);
+            sv_buf_puts(b, "}");
+        }
+        sv_buf_puts(b, ",\n  \"orbit\": ");
+        if (!p->given) {
+            sv_buf_puts(b, "null");
+        } else {
+            sv_buf_puts(b, "{");
+            jnum(b, "radius", d.R, 1); jnum(b, "Omega", d.Omega, 1); jnum(b, "period", d.period, 1);
+            jnum(b, "slew_duration", c->dtheta / d.Omega, 0);
+            sv_buf_puts(b, "}");
+        }
+        sv_buf_puts(b, ",\n  \"beam\": {");
+        jnum(b, "lambda1", d.lambda1, 1);
+        if (p->given) {
+            jnum(b, "omega1", d.omega1, 1);
+            jnum(b, "rhoA", p->m1 / p->l, 1);
+        }
+        jnum(b, "tip_deflection_per_u", p->given ? d.tip_per_u : 1.0, 1);
+        sv_buf_printf(b, "\"u\": \"%s\"}\n}\n", p->given ? "tip deflection = beam_length * u (m)"
+                                                          : "tip deflection / beam length");
+        return;
+    }
+    sv_buf_printf(b, "%s%s%s\n", file, c->title[0] ? ": " : "", c->title);
+    if (p->given) {
+        sv_buf_puts(b, "physical values ([physical]):\n");
+        sv_buf_printf(b, "  m0 = %.10g kg, m1 = %.10g kg, hinge offset L = %.10g m, beam length l = %.10g m\n",
+                      p->m0, p->m1, p->L, p->l);
+        sv_buf_printf(b, "  J01 = %.10g, J02 = %.10g, J03 = %.10g kg m^2\n", p->J0[0], p->J0[1], p->J0[2]);
+        sv_buf_printf(b, "  EI = %.10g N m^2%s, clamped first frequency f1 = %.10g Hz%s\n", p->EI,
+                      p->f1_given ? " (from f1)" : "", p->f1, p->f1_given ? "" : " (from EI)");
+        sv_buf_printf(b, "  orbit: circular, altitude %.10g km, radius R = %.10g km (R_E = %.10g km, mu = %.10g m^3/s^2)\n",
+                      p->altitude, d.R / 1e3, SV_R_EARTH / 1e3, SV_MU_EARTH);
+    } else {
+        sv_buf_puts(b, "physical values: none (the case file gives [spacecraft], the nondimensional set)\n");
+    }
+    sv_buf_puts(b, "nondimensional set (Section 3):\n");
+    sv_buf_printf(b, "  epsilon = m1/m0              %.10g\n", c->eps);
+    sv_buf_printf(b, "  eps_l   = l/L                %.10g\n", c->eps_l);
+    sv_buf_printf(b, "  J~01    = J01/(m0 L^2)       %.10g\n", c->J01);
+    sv_buf_printf(b, "  J~02    = J02/(m0 L^2)       %.10g\n", c->J02);
+    sv_buf_printf(b, "  J~03    = J03/(m0 L^2)       %.10g\n", c->J03);
+    sv_buf_printf(b, "  r_v     = omega1/Omega       %.10g\n", c->r_v);
+    sv_buf_printf(b, "  eps3 = %.10g, eps4 = %.10g, beta1 = %.4f, beta2 = %.4f (after (13))\n", k.eps3, k.eps4,
+                  k.beta1, k.beta2);
+    sv_buf_printf(b, "  omega1 = lambda1^2 sqrt(EI/(rhoA l^4)), rhoA = m1/l, lambda1 = %.10f (cos l cosh l = -1):\n"
+                     "  the clamped beam's first bending frequency\n", d.lambda1);
+    if (p->given) {
+        sv_buf_printf(b, "orbit: Omega = sqrt(mu/R^3) = %.10g rad/s, period %.10g s (%.6g min)\n", d.Omega, d.period,
+                      d.period / 60);
+        sv_buf_printf(b, "  theta = Omega t: 1 rad of theta is %.10g s; the slew (Delta theta = %.10g rad) lasts %.10g s\n",
+                      1 / d.Omega, c->dtheta, c->dtheta / d.Omega);
+        sv_buf_printf(b, "  beam: omega1 = %.10g rad/s, rhoA = %.10g kg/m\n", d.omega1, p->m1 / p->l);
+        sv_buf_printf(b, "u: the tip deflection over the beam length: tip deflection = l u = %.10g m x u\n", d.tip_per_u);
+    } else {
+        sv_buf_puts(b, "orbit: not given (theta is the true anomaly; 2 pi is one orbit)\n");
+        sv_buf_puts(b, "u: the tip deflection over the beam length (tip deflection = l u)\n");
     }
 }

@@ -20,6 +20,10 @@ void sv_print_paper(sv_buf *b, const sv_solution *s, sv_radians_mode mode, int a
 void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
 void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode);
 
+/* slewvop params: the nondimensional set of a case and, for a [physical]
+   case, the physical values, the orbit and what u means (text or JSON). */
+void sv_print_params(sv_buf *b, const char *file, const sv_case *c, int json);
+
 /* v in math mode with `digits` significant digits, the exponent as \times10^{n}. */
 void sv_tex_number(sv_buf *b, double v, int digits);
 
