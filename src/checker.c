@@ -3,29 +3,41 @@
 #include "checker.h"
 #include "casekeys.h"
 #include "terms.h"
+#include "textfile.h"
 #include <errno.h>
 #include <fnmatch.h>
 #include <gsl/gsl_math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err)
 {
     memset(L, 0, sizeof *L);
-    FILE *f = fopen(path, "r");
-    if (!f)
+    struct stat st;
+    if (stat(path, &st) != 0)
         return sv_fail(err, path, 0, NULL, "cannot open the errata ledger: %s", strerror(errno));
-    char line[4096];
+    char *text;
+    size_t len;
+    if (sv_read_text(path, SV_LEDGER_MAX_BYTES, "an errata ledger", &text, &len, err))
+        return -1;
     int ln = 0, rc = 0;
-    while (fgets(line, sizeof line, f)) {
+    for (size_t pos = 0; pos < len && rc == 0;) {
+        size_t e = pos;
+        while (e < len && text[e] != '\n')
+            e++;
+        char line[4096];
+        size_t n = e - pos < sizeof line - 1 ? e - pos : sizeof line - 1;
+        memcpy(line, text + pos, n);
+        line[n] = '\0';
+        pos = e + 1;
         ln++;
-        if (line[0] == '#' || line[0] == '\n' || strncmp(line, "id\t", 3) == 0)
+        if (line[0] == '#' || line[0] == '\0' || strncmp(line, "id\t", 3) == 0)
             continue;
         char *fields[8] = {0};
         int nf = 0;
         char *p = line;
-        line[strcspn(line, "\n")] = '\0';
         while (nf < 8) {
             fields[nf++] = p;
             char *t = strchr(p, '\t');
@@ -48,7 +60,7 @@ int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err)
         snprintf(r->covers, sizeof r->covers, "%s", fields[3]);
         r->line = ln;
     }
-    fclose(f);
+    free(text);
     return rc;
 }
 

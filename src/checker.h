@@ -17,6 +17,8 @@
 #include "printed.h"
 
 #define SV_LEDGER_MAX 64
+/* Largest ledger file read, bytes. */
+#define SV_LEDGER_MAX_BYTES (1 << 20)
 
 typedef struct {
     char id[16];

@@ -506,6 +506,18 @@ static int resolve_end(const opts *o, const sv_case *c, double *end)
     return 0;
 }
 
+/* -o naming an input file (the same st_dev and st_ino) is an error: the
+   output would destroy what it is computed from.  Returns 1 after the
+   message, 0 when distinct. */
+static int out_is_input(const opts *o, const char *in)
+{
+    if (!sv_output_is_input(o->out, in))
+        return 0;
+    sv_error e;
+    sv_fail(&e, o->out, 0, "-o", "is the input file %s; write the output elsewhere", in);
+    return report(NULL, &e);
+}
+
 /* Write the finished output (stdout or -o FILE) and free it. */
 static int finish(const opts *o, sv_buf *b)
 {
@@ -675,6 +687,8 @@ static int cmd_check(opts *o)
         snprintf(ledger, sizeof ledger, "errata.tsv");
     const char *base = slash ? slash + 1 : pr;
     snprintf(tag, sizeof tag, "%.*s", (int)strcspn(base, "."), base);
+    if (out_is_input(o, ledger))
+        return 1;
     if (sv_ledger_read(ledger, &L, &e))
         return report(NULL, &e);
     static sv_check_result res;
@@ -824,7 +838,14 @@ int sv_cli_main(int argc, char **argv)
         if (strcmp(c->name, argv[1]) == 0) {
             opts o;
             int r = parse_opts(argc, argv, c, &o);
-            return r == 2 ? 0 : r ? 1 : c->run(&o);
+            if (r)
+                return r == 2 ? 0 : 1;
+            for (int i = 0; i < o.npos; i++)
+                if (out_is_input(&o, o.pos[i]))
+                    return 1;
+            if (o.ledger && out_is_input(&o, o.ledger))
+                return 1;
+            return c->run(&o);
         }
     fprintf(stderr, "slewvop: unknown command '%s' (see slewvop --help)\n", argv[1]);
     return 1;

@@ -1,6 +1,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "output.h"
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,50 +58,236 @@ void sv_buf_puts(sv_buf *b, const char *s)
     b->len += n;
 }
 
+/* ---- writing: the -o rule (see output.h) ---- */
+
+/* The temporary file being written, for the signal handler: a signal that
+   ends the process mid-write removes it first. */
+static char tmp_live_path[4096];
+static volatile sig_atomic_t tmp_live;
+
+static void on_fatal_signal(int sig)
+{
+    if (tmp_live)
+        unlink(tmp_live_path);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static const int fatal_signals[] = {SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+#define NFATAL (sizeof fatal_signals / sizeof fatal_signals[0])
+
+typedef struct {
+    struct sigaction old[NFATAL], xfsz;
+} sig_saved;
+
+/* During a write: SIGXFSZ ignored (a file-size limit becomes EFBIG, an
+   error we report and clean up after, not a kill) and the fatal signals
+   remove the temporary file. */
+static void signals_on(sig_saved *sv)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGXFSZ, &sa, &sv->xfsz);
+    sa.sa_handler = on_fatal_signal;
+    for (size_t i = 0; i < NFATAL; i++)
+        sigaction(fatal_signals[i], &sa, &sv->old[i]);
+}
+
+static void signals_off(const sig_saved *sv)
+{
+    for (size_t i = 0; i < NFATAL; i++)
+        sigaction(fatal_signals[i], &sv->old[i], NULL);
+    sigaction(SIGXFSZ, &sv->xfsz, NULL);
+}
+
+/* 0, or the errno of the failed write */
+static int write_all(int fd, const char *p, size_t n)
+{
+    size_t off = 0;
+    while (off < n) {
+        ssize_t w = write(fd, p + off, n - off);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w < 0)
+            return errno;
+        if (w == 0)
+            return EIO;
+        off += (size_t)w;
+    }
+    return 0;
+}
+
+/* Follow symbolic links from path to the file they name (which need not
+   exist); *target malloc'ed.  0, or -1 with err. */
+static int resolve_links(const char *path, char **target, sv_error *err)
+{
+    char *cur = strdup(path);
+    if (!cur)
+        return sv_fail(err, path, 0, NULL, "out of memory");
+    for (int hops = 0;; hops++) {
+        struct stat st;
+        if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
+            *target = cur;
+            return 0;
+        }
+        if (hops >= 40) {
+            free(cur);
+            return sv_fail(err, path, 0, NULL, "cannot write: too many levels of symbolic links");
+        }
+        char link[4096];
+        ssize_t n = readlink(cur, link, sizeof link - 1);
+        if (n < 0) {
+            int e = errno;
+            free(cur);
+            return sv_fail(err, path, 0, NULL, "cannot read the symbolic link: %s", strerror(e));
+        }
+        link[n] = '\0';
+        char *next;
+        const char *slash = strrchr(cur, '/');
+        if (link[0] == '/' || !slash) {
+            next = strdup(link);
+        } else {
+            size_t dl = (size_t)(slash - cur) + 1;
+            next = malloc(dl + (size_t)n + 1);
+            if (next) {
+                memcpy(next, cur, dl);
+                memcpy(next + dl, link, (size_t)n + 1);
+            }
+        }
+        free(cur);
+        if (!next)
+            return sv_fail(err, path, 0, NULL, "out of memory");
+        cur = next;
+    }
+}
+
+/* A device, FIFO or socket: written through, errors of write and close
+   reported (a FIFO whose reader left: EPIPE, not a silent SIGPIPE). */
+static int write_through(const sv_buf *b, const char *shown, const char *path, sv_error *err)
+{
+    sig_saved sv;
+    struct sigaction ign, oldpipe;
+    memset(&ign, 0, sizeof ign);
+    sigemptyset(&ign.sa_mask);
+    ign.sa_handler = SIG_IGN;
+    signals_on(&sv);
+    sigaction(SIGPIPE, &ign, &oldpipe);
+    int e = 0, fd = open(path, O_WRONLY | O_NOCTTY);
+    const char *what = "cannot open for writing";
+    if (fd < 0) {
+        e = errno;
+    } else {
+        what = "write error";
+        e = write_all(fd, b->data, b->len);
+        if (close(fd) != 0 && !e)
+            e = errno;
+    }
+    sigaction(SIGPIPE, &oldpipe, NULL);
+    signals_off(&sv);
+    if (e)
+        return sv_fail(err, shown, 0, NULL, "%s: %s", what, strerror(e));
+    return 0;
+}
+
+/* A regular file or a new path: a temporary file beside it, renamed over
+   it; mode (and, where permitted, owner) of the file replaced kept. */
+static int write_atomic(const sv_buf *b, const char *shown, const char *path, const struct stat *old,
+                        sv_error *err)
+{
+    size_t pl = strlen(path);
+    if (pl + 16 > sizeof tmp_live_path)
+        return sv_fail(err, shown, 0, NULL, "cannot write: path too long");
+    char *tmp = malloc(pl + 16);
+    if (!tmp)
+        return sv_fail(err, shown, 0, NULL, "out of memory");
+    snprintf(tmp, pl + 16, "%s.tmpXXXXXX", path);
+    sig_saved sv;
+    signals_on(&sv);
+    int fd = mkstemp(tmp);
+    if (fd < 0) {
+        int e = errno;
+        signals_off(&sv);
+        free(tmp);
+        return sv_fail(err, shown, 0, NULL, "cannot create a temporary file beside it: %s", strerror(e));
+    }
+    memcpy(tmp_live_path, tmp, pl + 16);
+    tmp_live = 1;
+    mode_t mode;
+    if (old) {
+        mode = old->st_mode & 07777;
+        if (fchown(fd, old->st_uid, old->st_gid) != 0) {
+            /* not permitted: the file becomes ours, as any rewrite would */
+        }
+    } else {
+        mode_t um = umask(0);
+        umask(um);
+        mode = 0666 & ~um;
+    }
+    int e = write_all(fd, b->data, b->len);
+    const char *what = "write error";
+    if (!e && fchmod(fd, mode) != 0)
+        e = errno, what = "cannot write";
+    if (close(fd) != 0 && !e)
+        e = errno, what = "write error";
+    if (!e && rename(tmp, path) != 0)
+        e = errno, what = "cannot write";
+    if (e)
+        unlink(tmp);
+    tmp_live = 0;
+    signals_off(&sv);
+    free(tmp);
+    if (e)
+        return sv_fail(err, shown, 0, NULL, "%s: %s", what, strerror(e));
+    return 0;
+}
+
 int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err)
 {
     if (b->oom)
         return sv_fail(err, path && strcmp(path, "-") ? path : "-", 0, NULL, "out of memory building the output");
     if (!path || strcmp(path, "-") == 0) {
-        if (b->len && fwrite(b->data, 1, b->len, stdout) != b->len)
-            return sv_fail(err, "-", 0, NULL, "write error on standard output");
-        if (fflush(stdout) != 0)
+        sig_saved sv;
+        signals_on(&sv);
+        int bad = (b->len && fwrite(b->data, 1, b->len, stdout) != b->len) || fflush(stdout) != 0;
+        signals_off(&sv);
+        if (bad)
             return sv_fail(err, "-", 0, NULL, "write error on standard output");
         return 0;
     }
-    size_t pl = strlen(path);
-    char *tmp = malloc(pl + 16);
-    if (!tmp)
-        return sv_fail(err, path, 0, NULL, "out of memory");
-    snprintf(tmp, pl + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(tmp);
-        return sv_fail(err, path, 0, NULL, "cannot create a temporary file beside it: %s", strerror(e));
+    char *target = NULL;
+    if (resolve_links(path, &target, err))
+        return -1;
+    struct stat st;
+    int rc;
+    if (stat(target, &st) != 0) {
+        if (errno == ENOENT)
+            rc = write_atomic(b, path, target, NULL, err);
+        else
+            rc = sv_fail(err, path, 0, NULL, "cannot write: %s", strerror(errno));
+    } else if (S_ISDIR(st.st_mode)) {
+        rc = sv_fail(err, path, 0, NULL, "cannot write: %s", strerror(EISDIR));
+    } else if (S_ISREG(st.st_mode)) {
+        if (access(target, W_OK) != 0)
+            rc = sv_fail(err, path, 0, NULL, "cannot write: %s", strerror(errno));
+        else
+            rc = write_atomic(b, path, target, &st, err);
+    } else {
+        rc = write_through(b, path, target, err);
     }
-    size_t off = 0;
-    while (off < b->len) {
-        ssize_t w = write(fd, b->data + off, b->len - off);
-        if (w < 0) {
-            if (errno == EINTR)
-                continue;
-            int e = errno;
-            close(fd);
-            unlink(tmp);
-            free(tmp);
-            return sv_fail(err, path, 0, NULL, "write error: %s", strerror(e));
-        }
-        off += (size_t)w;
-    }
-    if (fchmod(fd, 0644) != 0 || close(fd) != 0 || rename(tmp, path) != 0) {
-        int e = errno;
-        unlink(tmp);
-        free(tmp);
-        return sv_fail(err, path, 0, NULL, "cannot write: %s", strerror(e));
-    }
-    free(tmp);
-    return 0;
+    free(target);
+    return rc;
+}
+
+int sv_output_is_input(const char *out, const char *in)
+{
+    if (!out || !in || strcmp(out, "-") == 0)
+        return 0;
+    struct stat so, si;
+    if (stat(out, &so) != 0 || stat(in, &si) != 0)
+        return 0;
+    return so.st_dev == si.st_dev && so.st_ino == si.st_ino;
 }
 
 void sv_buf_state_table(sv_buf *b, const double *theta, double (*y)[4], size_t n)

@@ -1,10 +1,23 @@
+#define _POSIX_C_SOURCE 200809L
 /* textfile.c -- read a small input file whole (see textfile.h). */
 #include "textfile.h"
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+/* What a file that is not regular is, for the message. */
+static const char *kind(mode_t m)
+{
+    if (S_ISFIFO(m)) return "a FIFO";
+    if (S_ISCHR(m)) return "a character device";
+    if (S_ISBLK(m)) return "a block device";
+    if (S_ISSOCK(m)) return "a socket";
+    return "not a regular file";
+}
 
 int sv_read_text(const char *path, size_t max, const char *what, char **data, size_t *len, sv_error *err)
 {
@@ -13,21 +26,39 @@ int sv_read_text(const char *path, size_t max, const char *what, char **data, si
         return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
     if (S_ISDIR(st.st_mode))
         return sv_fail(err, path, 0, NULL, "is a directory, not %s", what);
-    FILE *fp = fopen(path, "rb");
-    if (!fp)
+    if (!S_ISREG(st.st_mode))
+        return sv_fail(err, path, 0, NULL, "is %s, not %s (only regular files are read)", kind(st.st_mode), what);
+    /* O_NONBLOCK: should the path turn into a FIFO after the stat, opening it
+       does not wait for a writer; fstat below refuses it */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+    if (fd < 0)
         return sv_fail(err, path, 0, NULL, "cannot open: %s", strerror(errno));
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        return sv_fail(err, path, 0, NULL, "is %s, not %s (only regular files are read)", kind(st.st_mode), what);
+    }
     char *buf = malloc(max + 1);
     if (!buf) {
-        fclose(fp);
+        close(fd);
         return sv_fail(err, path, 0, NULL, "out of memory");
     }
-    size_t n = fread(buf, 1, max + 1, fp);
-    int rerr = ferror(fp);
-    fclose(fp);
+    size_t n = 0;
+    int rerr = 0;
+    while (n < max + 1) {
+        ssize_t r = read(fd, buf + n, max + 1 - n);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r < 0)
+            rerr = errno;
+        if (r <= 0)
+            break;
+        n += (size_t)r;
+    }
+    close(fd);
     if (rerr || n > max) {
         free(buf);
         if (rerr)
-            return sv_fail(err, path, 0, NULL, "read error");
+            return sv_fail(err, path, 0, NULL, "read error: %s", strerror(rerr));
         return sv_fail(err, path, 0, NULL, "file too large (over %zu bytes) for %s", max, what);
     }
     *data = buf;

@@ -2,9 +2,10 @@
  *
  * Contract: sv_read_text reads at most max bytes of path into a malloc'ed
  * buffer (*data, *len; the caller frees it).  A path that does not exist or
- * cannot be opened, a directory, a read error, or a file longer than max is
- * an error "PATH: reason" naming `what` the file should be (e.g. "a case
- * file").  Returns 0 or -1 with err. */
+ * cannot be opened, a directory, anything else that is not a regular file
+ * (a FIFO, device or socket: refused, never waited on), a read error, or a
+ * file longer than max is an error "PATH: reason" naming `what` the file
+ * should be (e.g. "a case file").  Returns 0 or -1 with err. */
 #ifndef SV_TEXTFILE_H
 #define SV_TEXTFILE_H
 
