@@ -47,8 +47,11 @@ int sv_linear_modes(sv_linear *L, sv_error *err)
 {
     L->detM = L->C11 * L->C22 - L->C12 * L->C21;
     double scale = fabs(L->C11 * L->C22) + fabs(L->C12 * L->C21);
-    if (!(fabs(L->detM) > 1e-12 * scale))
-        return sv_fail(err, NULL, 0, "C11C22-C12C21", "mass matrix determinant vanishes (%.6g)", L->detM);
+    /* nearly singular: |det M| within sqrt(eps) of its terms, so that
+       inverting M loses half the digits (and omega_v grows as det^-1/2) */
+    if (!(fabs(L->detM) > GSL_SQRT_DBL_EPSILON * scale))
+        return sv_fail(err, NULL, 0, "C11C22-C12C21", "mass matrix determinant vanishes (%.6g): singular or nearly so (%.3g of |C11 C22| + |C12 C21|, below sqrt(eps))",
+                       L->detM, scale > 0 ? fabs(L->detM) / scale : 0.0);
     /* det(K - w^2 M) = detM w^4 - b w^2 + c0 = 0 */
     double b = L->C11 * L->C24 + L->C13 * L->C22 - L->C12 * L->C23 - L->C14 * L->C21;
     double c0 = L->C13 * L->C24 - L->C14 * L->C23;
@@ -262,42 +265,67 @@ void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
 
 /* ---------- (49): averages over the slew by GSL quadrature ---------- */
 
-typedef struct {
-    const sv_solution *s;
-    int which; /* 0..3: f sin t1, f cos t1, f sin t2, f cos t2; 4..7: same for g */
-} avg_ctx;
+/* The integrand f, g (32)-(33) on (40) is a trigonometric polynomial in
+ * theta: f, g are at most cubic in psi~, u, whose components have the
+ * frequencies omega_p, omega_v, |omega_i|, times sin, cos of alpha (w, 2w)
+ * and the slew rates (2pi/Dtheta), times sin, cos of one free phase.  Its
+ * fastest component is below W = 4 max(omega_p, omega_v, |omega_i|) +
+ * 2|w| + 2 (2pi/Dtheta).  The averages are taken with GSL's 20-point
+ * Gauss-Legendre rule on panels of at most one period 2pi/W: for e^{iWx} on
+ * a panel of length h the rule's error is about (hW/2)^40 (20!)^4 /
+ * ((40!)^3 41) < 1e-50, so the sum is exact to round-off however many
+ * periods the slew holds (a stiff beam, r_v up to 1e4, has thousands; an
+ * adaptive rule (QAG) stalls there on round-off).  The eight averages share
+ * the nodes, so f, g are evaluated once per node. */
+enum { NGL = 20 };
 
-static double avg_integrand(double th, void *p)
+static double fastest_component(const sv_solution *s)
 {
-    const avg_ctx *a = p;
-    const sv_during *d = &a->s->d;
-    double f, g;
-    sv_fg_during(a->s, th, &f, &g);
-    double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
-    int j = a->which & 3;
-    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t2) : cos(t2);
-    return (a->which < 4 ? f : g) * w;
+    const sv_during *d = &s->d;
+    double wmax = fmax(d->lin.omega_p, d->lin.omega_v);
+    for (int i = 0; i < SV_NFORCE; i++)
+        wmax = fmax(wmax, fabs(d->f[i].omega));
+    return 4 * wmax + 2 * fabs(s->c.dalpha / s->c.dtheta) + 4 * M_PI / s->c.dtheta;
 }
 
 static int slew_averages_FG(sv_solution *s, sv_error *err)
 {
-    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
-    if (!ws)
+    const sv_during *d = &s->d;
+    const double T = s->c.dtheta;
+    double np = ceil(fastest_component(s) * T / (2 * M_PI));
+    if (!(np >= 1 && np <= 1e7))
+        return sv_fail(err, NULL, 0, "F", "quadrature of (49): %.6g panels of one period do not fit", np);
+    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(NGL);
+    if (!tab)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
-    int rc = 0;
-    for (int j = 0; j < 8 && rc == 0; j++) {
-        avg_ctx a = {s, j};
-        gsl_function F = {avg_integrand, &a};
-        double r, er;
-        int st = gsl_integration_qag(&F, 0, s->c.dtheta, 1e-14, 1e-11, 1000, GSL_INTEG_GAUSS61, ws, &r, &er);
-        if (st == GSL_EROUND && er <= 1e-12 * (1 + fabs(r)))
-            st = GSL_SUCCESS; /* the requested accuracy is at round-off level */
-        if (st || !gsl_finite(r))
-            rc = sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of (49) failed: %s", gsl_strerror(st));
-        (j < 4 ? s->d.F : s->d.G)[j & 3] = r / s->c.dtheta;
+    double x[NGL], w[NGL];
+    for (int i = 0; i < NGL; i++)
+        gsl_integration_glfixed_point(0, 1, (size_t)i, &x[i], &w[i], tab);
+    gsl_integration_glfixed_table_free(tab);
+    long n = (long)np;
+    double h = T / (double)n, sum[8] = {0};
+    for (long k = 0; k < n; k++) {
+        double part[8] = {0};
+        for (int i = 0; i < NGL; i++) {
+            double th = h * ((double)k + x[i]), f, g;
+            sv_fg_during(s, th, &f, &g);
+            double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
+            double m[4] = {sin(t1), cos(t1), sin(t2), cos(t2)};
+            for (int j = 0; j < 4; j++) {
+                part[j] += w[i] * f * m[j];
+                part[4 + j] += w[i] * g * m[j];
+            }
+        }
+        for (int j = 0; j < 8; j++)
+            sum[j] += part[j];
     }
-    gsl_integration_workspace_free(ws);
-    return rc;
+    for (int j = 0; j < 8; j++) {
+        double r = sum[j] / (double)n; /* the average: h sum / T */
+        if (!gsl_finite(r))
+            return sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of (49) is not finite");
+        (j < 4 ? s->d.F : s->d.G)[j & 3] = r;
+    }
+    return 0;
 }
 
 /* ---------- (50) ---------- */

@@ -30,6 +30,20 @@ static double delta9(double rv, void *p)
     return 0.0;
 }
 
+/* (22) with the slew average of cos alpha, typed in independently:
+   (C11 C22 - C12 C21) / (|C11 C22| + |C12 C21|) as a function of J03 */
+static double det22(double J03, void *p)
+{
+    const sv_case *c = p;
+    const double e = c->eps, el = c->eps_l, b1 = SV_BETA1, b2 = SV_BETA2, k = e / (1 + e), e3 = 1.0 / 3 - e / (4 * (1 + e));
+    double cm = fabs(c->dalpha) > 1e-12 ? (sin(c->alpha0 + c->dalpha) - sin(c->alpha0)) / c->dalpha : cos(c->alpha0);
+    double C11 = J03 + e * e3 * el * el + k * (1 + el * cm);
+    double C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
+    double C21 = b1 / (1 + e) + el * (b2 - k * b1);
+    double C22 = 0.5 * el * (1 - k * b1 * b1);
+    return (C11 * C22 - C12 * C21) / (fabs(C11 * C22) + fabs(C12 * C21));
+}
+
 int main(void)
 {
     sv_error e;
@@ -83,6 +97,53 @@ int main(void)
     rc = sv_solve(&c, NULL, &s, &e);
     check_true("near the resonance every coefficient is finite", rc == 0 && sv_solution_check_finite(&s, &e) == 0,
                "no NaN/inf printed", rc ? e.msg : "finite");
+    /* within round-off of the resonance (|Delta_9| at its noise floor, a few
+       1e-12 of r_v; issue 9): the resonance error, not a failed quadrature;
+       a little further (1e-10, 1e-9): solved, finite */
+    int nres = 0, nsolved = 0;
+    const double band[] = {-4e-12, -2e-12, -1e-12, 1e-12, 2e-12, 4e-12, 8e-12};
+    for (size_t i = 0; i < sizeof band / sizeof band[0]; i++) {
+        c.r_v = rv * (1 + band[i]);
+        if (sv_solve(&c, NULL, &s, &e) && strstr(e.msg, "Delta_i: resonance: Delta_9 = "))
+            nres++;
+    }
+    check_int("r_v within 8e-12 of the resonance: the resonance error (7 offsets)", nres, 7, "issue 9: round-off of an exact resonance");
+    const double near[] = {1e-10, -1e-10, 1e-9, -1e-9, 1e-8};
+    char why[1300] = "all solved";
+    for (size_t i = 0; i < sizeof near / sizeof near[0]; i++) {
+        c.r_v = rv * (1 + near[i]);
+        if (sv_solve(&c, NULL, &s, &e) == 0)
+            nsolved++;
+        else
+            snprintf(why, sizeof why, "offset %g: %s", near[i], e.msg);
+    }
+    check_true("r_v 1e-10..1e-8 from the resonance: solved (5 offsets; today 'quadrature of (49) failed')", nsolved == 5,
+               "issue 9", why);
+
+    /* a nearly singular mass matrix (22): J03 where C11 C22 = C12 C21, found
+       with brent on (22) typed in here, then moved by 1e-9: the singular-matrix
+       message; moved by 1e-4: solved */
+    {
+        sv_case m = C8;
+        m.eps = 0.0045; m.eps_l = 60; m.alpha0 = M_PI; m.dalpha = 0; m.alpha0_deg = 180; m.dalpha_deg = 0;
+        gsl_function D = {det22, &m};
+        gsl_root_fsolver *r2 = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+        gsl_root_fsolver_set(r2, &D, 1e-6, 10);
+        status = GSL_CONTINUE;
+        for (int it = 0; it < 300 && status == GSL_CONTINUE; it++) {
+            gsl_root_fsolver_iterate(r2);
+            status = gsl_root_test_interval(gsl_root_fsolver_x_lower(r2), gsl_root_fsolver_x_upper(r2), 0, 1e-15);
+        }
+        double J = gsl_root_fsolver_root(r2);
+        gsl_root_fsolver_free(r2);
+        m.J03 = J * (1 + 1e-9);
+        rc = sv_solve(&m, NULL, &s, &e);
+        check_true("J03 1e-9 from a singular mass matrix: the singular-matrix message", rc != 0 && strstr(e.msg, "C11C22-C12C21: mass matrix determinant vanishes"),
+                   "issue 9: nearly singular mass matrix", rc ? e.msg : "solved (omega_v far beyond any allowed r_v)");
+        m.J03 = J * (1 + 1e-4);
+        rc = sv_solve(&m, NULL, &s, &e);
+        check_true("J03 1e-4 from it: solved", rc == 0, "issue 9", rc ? e.msg : "solved");
+    }
     /* the case file for the CLI test */
     mkdir("build", 0755);
     mkdir("build/degenerate", 0755);
