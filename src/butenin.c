@@ -8,6 +8,7 @@
  * sin(alpha)(2psi~' + alpha' psi~' + psi~'^2); (43) has omega_p in the
  * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22". */
 #include "butenin.h"
+#include "improved.h"
 #include "slew.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -330,7 +331,7 @@ static int slew_averages_FG(sv_solution *s, sv_error *err)
 
 /* ---------- (50) ---------- */
 
-static void rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
+void sv_rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
                   double *dAp, double *dgp, double *dAv, double *dgv)
 {
     double P = L->C22 + L->alpha_p * L->C21, Q = L->C12 + L->alpha_p * L->C11;
@@ -404,7 +405,7 @@ static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
 
 /* ---------- after the slew, from a start state at Dtheta ---------- */
 
-static int solve_after(const sv_solution *s, const double st[4], int with_rates, sv_after *A, sv_error *err)
+int sv_after_from_state(const sv_solution *s, const double st[4], int with_rates, sv_after *A, sv_error *err)
 {
     const sv_case *c = &s->c;
     memset(A, 0, sizeof *A);
@@ -429,7 +430,7 @@ static int solve_after(const sv_solution *s, const double st[4], int with_rates,
     if (with_rates) {
         if (phase_averages_FG(s, A, err))
             return -1;
-        rates(L, A->F, A->G, A->A_p, A->A_v, &A->dA_p, &A->dgamma_p, &A->dA_v, &A->dgamma_v);
+        sv_rates(L, A->F, A->G, A->A_p, A->A_v, &A->dA_p, &A->dgamma_p, &A->dA_v, &A->dgamma_v);
     }
     /* absolute theta: tau(Dtheta) = (omega + gamma') Dtheta + gamma */
     A->gamma_p = remainder(taup - (L->omega_p + A->dgamma_p) * c->dtheta, 2 * M_PI);
@@ -480,6 +481,19 @@ int sv_solution_check_finite(const sv_solution *s, sv_error *err)
     return 0;
 }
 
+void sv_handover_state(const sv_solution *s, double st[4])
+{
+    const sv_during *d = &s->d;
+    sv_closed_form(s, s->c.dtheta, st);
+    if (s->opts.state == SV_STATE_VELOCITY) {
+        closed_form F = form_during(d, 1, d->lin.psi0);
+        lin_state x;
+        form_eval(&F, s->c.dtheta, 1, &x);
+        st[1] = x.dp;
+        st[3] = x.du;
+    }
+}
+
 /* ---------- the whole solution ---------- */
 
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err)
@@ -508,22 +522,17 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
         return -1;
     if (slew_averages_FG(s, err))                       /* (49) */
         return -1;
-    rates(&d->lin, d->F, d->G, d->A_p0, d->A_v0, &d->dA_p, &d->dgamma_p, &d->dA_v, &d->dgamma_v); /* (50) */
+    sv_rates(&d->lin, d->F, d->G, d->A_p0, d->A_v0, &d->dA_p, &d->dgamma_p, &d->dA_v, &d->dgamma_v); /* (50) */
 
     /* the state of (51) at theta = Dtheta starts (52) */
     double st[4], stl[4];
-    sv_closed_form(s, c->dtheta, st);
-    if (s->opts.state == SV_STATE_VELOCITY) {
-        closed_form F = form_during(d, 1, d->lin.psi0);
-        lin_state x;
-        form_eval(&F, c->dtheta, 1, &x);
-        st[1] = x.dp;
-        st[3] = x.du;
-    }
+    sv_handover_state(s, st);
     sv_linear_form(s, c->dtheta, stl);
-    if (solve_after(s, st, 1, &s->a, err))
+    if (sv_after_from_state(s, st, 1, &s->a, err))
         return -1;
-    if (solve_after(s, stl, 0, &s->a_lin, err))
+    if (sv_after_from_state(s, stl, 0, &s->a_lin, err))
+        return -1;
+    if (s->opts.form == SV_FORM_IMPROVED && sv_improve(s, err))
         return -1;
     return sv_solution_check_finite(s, err);
 }

@@ -70,9 +70,15 @@ typedef enum {
     SV_STATE_DERIVATIVE = 1 /* the full theta-derivative of (51) */
 } sv_state_reading;
 
+typedef enum {
+    SV_FORM_PAPER = 0,    /* (49)-(52) as the paper states them */
+    SV_FORM_IMPROVED = 1  /* the same printed form, coefficients of improved.h */
+} sv_form;
+
 typedef struct {
     sv_state_reading state; /* how the after-slew start state is read off (51) */
     sv_eom_kind model;      /* equations the closed form is built on: paper (default) or derived */
+    sv_form form;           /* paper (default) or improved (improved.h) */
 } sv_solve_opts;
 
 typedef struct {
@@ -100,6 +106,14 @@ double sv_const_psi_during(const sv_solution *s);
 double sv_const_u_during(const sv_solution *s);
 
 /* Building blocks, exposed for tests and the teaching trace. */
+/* The start state of (52) read off (51) at theta = Dtheta (per opts.state). */
+void sv_handover_state(const sv_solution *s, double st[4]);
+/* (52) (re)started from the state st at Dtheta: A13*, A23*, amplitudes,
+   phases and (with_rates) the phase-averaged rates of (38)-(39). */
+int sv_after_from_state(const sv_solution *s, const double st[4], int with_rates, sv_after *A, sv_error *err);
+/* (50): the rates from averages F, G of the right-hand sides. */
+void sv_rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
+              double *dAp, double *dgp, double *dAv, double *dgv);
 int sv_linear_modes(sv_linear *L, sv_error *err);                 /* (41)-(43), (48) */
 /* (44)-(45); returns |Delta_i| relative to its terms (small: resonance). */
 double sv_forced_amplitudes(const sv_linear *L, sv_forcing *f);

@@ -14,6 +14,7 @@
 #include "caseini.h"
 #include "checker.h"
 #include "compare.h"
+#include "handover.h"
 #include "trace.h"
 #include "validity.h"
 #include "printed.h"
@@ -56,6 +57,8 @@ typedef struct {
     sv_state_reading start;
     sv_eom_kind model;  /* --model (default paper) */
     long modes;         /* --modes (0: not given, one mode) */
+    sv_form form;
+    int handover_exact;
 } opts;
 
 /* ---- errors: one printer ---- */
@@ -185,6 +188,13 @@ static const char help_solve[] =
     "                  printed (default) or the derived equations of the stated\n"
     "                  model (derive/README.md); 'full' has no closed form.\n"
     "                  Also for analytic and trace.\n"
+    "  --form paper|improved\n"
+    "                  paper (default): (49)-(52) as the paper states them;\n"
+    "                  improved: the same printed layout, (52) handed the\n"
+    "                  first-order state of the whole residual of (12)-(13) on\n"
+    "                  (40) and read off without the gyroscopically forced\n"
+    "                  velocity (see src/improved.h).  Also for analytic,\n"
+    "                  compare, trace, sweep.\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
 static const char help_analytic[] =
@@ -195,6 +205,7 @@ static const char help_analytic[] =
     "TSV layout as integrate ('# theta psi dpsi u du'; dpsi, du the exact\n"
     "theta-derivatives of the closed form).  --linear evaluates the linear\n"
     "solution (40) instead (no variation-of-parameters corrections).\n"
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n"
     "  --to, --points, --radians, -o  as for integrate\n";
 
 static const char help_check[] =
@@ -222,13 +233,22 @@ static const char help_compare[] =
     "  --model paper|derived|full  the equations: the closed form and numerics of\n"
     "                  (12)-(15) (paper, default), of the derived equations\n"
     "                  (derived), or the derived closed form against the numerics\n"
-    "                  of the full model (full)\n";
+    "                  of the full model (full)\n"
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n"
+    "  --handover closed|exact\n"
+    "          closed (default): (52) starts from the state of (51) at\n"
+    "          theta = Delta theta; exact: from the numerical state there (the\n"
+    "          error budget: what is left is the error of (52) itself).  JSON\n"
+    "          gains \"handover\": {mode, psi, dpsi, u, du}, the state error of\n"
+    "          the closed form's hand-over (closed form minus numerics) in both\n"
+    "          modes.\n";
 
 static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex] [-o FILE]\n"
     "\n"
     "Walks through Butenin's method for one case, step by step: each step headed\n"
-    "by its equation numbers, with its intermediate values and a one-line check.\n";
+    "by its equation numbers, with its intermediate values and a one-line check.\n"
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n";
 
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
@@ -242,7 +262,8 @@ static const char help_sweep[] =
     "Errors are against the numerical solution over 1/12 orbit (401 points);\n"
     "_rel is max error over half the peak-to-peak of the numerical response.\n"
     "  -j N  worker threads (default: the number of cores); the output does\n"
-    "        not depend on it.  A progress line goes to stderr on a terminal.\n";
+    "        not depend on it.  A progress line goes to stderr on a terminal.\n"
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n";
 
 static const char help_params[] =
     "usage: slewvop params CASE.ini [--format text|json] [-o FILE]\n"
@@ -357,6 +378,22 @@ static int set_start(opts *o, const char *val)
     return 0;
 }
 
+static int set_form(opts *o, const char *val)
+{
+    if (strcmp(val, "paper") == 0) o->form = SV_FORM_PAPER;
+    else if (strcmp(val, "improved") == 0) o->form = SV_FORM_IMPROVED;
+    else return usage(o, "--form: '%s' is not paper or improved", val);
+    return 0;
+}
+
+static int set_handover(opts *o, const char *val)
+{
+    if (strcmp(val, "closed") == 0) o->handover_exact = 0;
+    else if (strcmp(val, "exact") == 0) o->handover_exact = 1;
+    else return usage(o, "--handover: '%s' is not closed or exact", val);
+    return 0;
+}
+
 static int set_max_steps(opts *o, const char *val)
 {
     long n;
@@ -412,6 +449,8 @@ static const option options[] = {
     {"--max-steps", 1, set_max_steps},
     {"--model", 1, set_model},
     {"--modes", 1, set_modes},
+    {"--form", 1, set_form},
+    {"--handover", 1, set_handover},
     {NULL, 0, NULL},
 };
 
@@ -565,7 +604,8 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
         return 1;
     sv_error e;
     /* compare --model full holds the derived closed form against the full numerics */
-    sv_solve_opts so = {.state = o->start, .model = o->model == SV_EOM_FULL ? SV_EOM_DERIVED : o->model};
+    sv_solve_opts so = {.state = o->start, .model = o->model == SV_EOM_FULL ? SV_EOM_DERIVED : o->model,
+                        .form = o->form};
     if (sv_solve(c, &so, s, &e))
         return report(o->pos[0], &e);
     return 0;
@@ -723,8 +763,15 @@ static int cmd_compare(opts *o)
     sv_comparison cmp;
     sv_error e;
     sv_cmp_format f = strcmp(o->format, "json") == 0 ? SV_CMP_JSON : strcmp(o->format, "tsv") == 0 ? SV_CMP_TSV : SV_CMP_TEXT;
+    double hnum[4], herr[4] = {0, 0, 0, 0};
+    if ((o->handover_exact || f == SV_CMP_JSON) &&
+        (sv_handover_error(&s, &io, hnum, herr, &e) || (o->handover_exact && sv_handover_exact(&s, hnum, &e))))
+        return report(o->pos[0], &e);
     if (sv_compare(&s, &io, end, (size_t)o->points, f == SV_CMP_TSV, &cmp, &e))
         return report(o->pos[0], &e);
+    cmp.has_handover = 1;
+    cmp.handover_exact = o->handover_exact;
+    memcpy(cmp.handover, herr, sizeof herr);
     sv_buf b;
     sv_buf_init(&b);
     sv_results_compare(&b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp);
@@ -773,7 +820,7 @@ static int cmd_sweep(opts *o)
     long jobs = o->jobs ? o->jobs : sysconf(_SC_NPROCESSORS_ONLN);
     sv_buf b;
     sv_buf_init(&b);
-    if (sv_sweep(&c, o->rad, v, o->nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e)) {
+    if (sv_sweep(&c, o->rad, o->form, v, o->nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e)) {
         sv_buf_free(&b);
         return report(NULL, &e);
     }
@@ -800,17 +847,17 @@ static int cmd_params(opts *o)
 static const command commands[] = {
     {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
      "integrate CASE.ini   numerical solution of (12)-(15) as TSV", help_integrate},
-    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model",
+    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form",
      "solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex", help_solve},
-    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model",
+    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form",
      "analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV", help_analytic},
     {"check", cmd_check, 2, "--radians --ledger -o --start",
      "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
-    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model",
+    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover",
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
-    {"trace", cmd_trace, 1, "--radians --format -o --start --model",
+    {"trace", cmd_trace, 1, "--radians --format -o --start --model --form",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
-    {"sweep", cmd_sweep, 1, "--radians --vary -j -o",
+    {"sweep", cmd_sweep, 1, "--radians --vary -j -o --form",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},

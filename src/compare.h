@@ -23,6 +23,10 @@ typedef struct {
     size_t n;
     double *theta;               /* if keep: n values each */
     double (*num)[4], (*ana)[4], (*lin)[4];
+    /* set by the caller (compare --handover, handover.h), printed in JSON:
+       the state error of the hand-over at Dtheta, closed form minus numerics */
+    int has_handover, handover_exact;
+    double handover[4];          /* psi, psi', u, u' */
 } sv_comparison;
 
 int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t n, int keep,

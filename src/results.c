@@ -49,7 +49,12 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
         sv_buf_puts(b, "\"linear\": {");
         jstats(b, "psi", &cmp->lin_psi, 1);
         jstats(b, "u", &cmp->lin_u, 0);
-        sv_buf_puts(b, "}}\n");
+        sv_buf_puts(b, "}");
+        if (cmp->has_handover)
+            sv_buf_printf(b, ", \"handover\": {\"mode\": \"%s\", \"psi\": %.6e, \"dpsi\": %.6e, \"u\": %.6e, "
+                             "\"du\": %.6e}", cmp->handover_exact ? "exact" : "closed", cmp->handover[0],
+                          cmp->handover[1], cmp->handover[2], cmp->handover[3]);
+        sv_buf_puts(b, "}\n");
     } else if (f == SV_CMP_TSV) {
         sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin\n");
         for (size_t j = 0; j < cmp->n; j++)

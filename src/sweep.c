@@ -85,6 +85,7 @@ typedef struct {
 typedef struct {
     const sv_case *base;
     sv_radians_mode mode;
+    sv_form form;
     const sv_vary *v;
     int nv;
     long total, next, done;
@@ -120,7 +121,8 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
     }
     sv_comparison cmp;
     sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0};
-    if (sv_solve(&c, NULL, s, &e)) {
+    sv_solve_opts so = {.state = SV_STATE_VELOCITY, .form = x->form};
+    if (sv_solve(&c, &so, s, &e)) {
         /* the quantity named in the message, without spaces */
         char q[64] = "degenerate";
         sscanf(e.msg, "%63[^:]", q);
@@ -159,7 +161,7 @@ static void *worker(void *p)
     return NULL;
 }
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, const sv_vary *v, int nv, int jobs, int progress,
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, int jobs, int progress,
              sv_buf *out, sv_error *err)
 {
     long total = 1;
@@ -167,7 +169,7 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, const sv_vary *v, int nv
         total *= v[k].n;
     if (total > SV_SWEEP_MAXN)
         return sv_fail(err, NULL, 0, "--vary", "%ld grid points is more than %d", total, SV_SWEEP_MAXN);
-    sweep_ctx x = {base, mode, v, nv, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
+    sweep_ctx x = {base, mode, form, v, nv, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)
         return sv_fail(err, NULL, 0, NULL, "out of memory");

@@ -14,6 +14,7 @@
 
 #include "error.h"
 #include "output.h"
+#include "butenin.h"
 #include "params.h"
 
 #define SV_SWEEP_POINTS 401
@@ -31,7 +32,7 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err);
 /* Set one case value given in file units (is_deg for angles). */
 int sv_case_set(sv_case *c, const char *key, double value, int is_deg, sv_radians_mode mode, sv_error *err);
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, const sv_vary *v, int nv, int jobs, int progress,
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, int jobs, int progress,
              sv_buf *out, sv_error *err);
 
 #endif

@@ -1,0 +1,148 @@
+/* improved.c -- the improved closed form (see improved.h). */
+#include "improved.h"
+#include "eom.h"
+#include "slew.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_math.h>
+#include <string.h>
+
+void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
+{
+    const sv_linear *L = &s->d.lin;
+    double y[4];
+    sv_linear_form(s, th, y);
+    /* y'' of (40) from C y'' = sum D sin - K y~ (the linear (23)-(26)) */
+    double r1 = -L->C13 * (y[0] - L->psi0) - L->C14 * y[2], r2 = -L->C23 * (y[0] - L->psi0) - L->C24 * y[2];
+    for (int i = 0; i < SV_NFORCE; i++) {
+        double sn = sin(s->d.f[i].omega * th + s->d.f[i].gamma);
+        r1 += s->d.f[i].D1 * sn;
+        r2 += s->d.f[i].D2 * sn;
+    }
+    double ddp = (L->C22 * r1 - L->C12 * r2) / L->detM, ddu = (L->C11 * r2 - L->C21 * r1) / L->detM;
+    sv_model m;
+    sv_model_init(&m, &s->c);
+    sv_slew_state sl;
+    sv_slew_eval(&s->c, th, &sl);
+    double M[2][2], R[2];
+    sv_eom_slew_parts(&m, sl.a, sl.da, sl.dda, y, M, R);
+    *f = -(M[0][0] * ddp + M[0][1] * ddu + R[0]);
+    *g = -(M[1][0] * ddp + M[1][1] * ddu + R[1]);
+}
+
+typedef struct {
+    const sv_solution *s;
+    int which;
+} res_ctx;
+
+static double res_integrand(double th, void *p)
+{
+    const res_ctx *a = p;
+    const sv_during *d = &a->s->d;
+    double f, g;
+    sv_residual_during(a->s, th, &f, &g);
+    double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
+    int j = a->which & 3;
+    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t2) : cos(t2);
+    return (a->which < 4 ? f : g) * w;
+}
+
+/* The linear gyroscopic terms of (38)-(39), f* = c1 u' + ..., g* = -c2 psi' + ...
+ * (c1 = k eps_l beta1 sin alpha_f, c2 = 2 beta1 sin alpha_f/(1+eps)), drive each
+ * mode at the other's frequency.  The forced displacement is small (order
+ * c/omega_v) but its velocity is not (order c A): at the hand-over it must not
+ * be read as free motion.  Returns the forced state at theta = Dtheta of the
+ * amplitudes and phases of A. */
+static void gyro_forced(const sv_solution *s, const sv_after *A, double x[4])
+{
+    const sv_linear *L = &A->lin;
+    const double sa = sin(sv_alpha_f(&s->c)), th = s->c.dtheta;
+    const double c1 = s->k.k * s->c.eps_l * s->k.beta1 * sa, c2 = 2 * s->k.beta1 / (1 + s->c.eps) * sa;
+    const double P = L->C22 + L->alpha_p * L->C21, Q = L->C12 + L->alpha_p * L->C11;
+    const double R = L->C21 + L->alpha_v * L->C22, S = L->C11 + L->alpha_v * L->C12;
+    const double wp = L->omega_p, wv = L->omega_v;
+    double tp = (wp + A->dgamma_p) * th + A->gamma_p, tv = (wv + A->dgamma_v) * th + A->gamma_v;
+    /* pitch mode -> vibration coordinate q_v; vibration mode -> pitch coordinate q_p */
+    double Fv = -(R * c1 * L->alpha_v + S * c2) * A->A_p * wp / L->Delta;
+    double Fp = (P * c1 + Q * c2 * L->alpha_p) * A->A_v * wv / L->Delta;
+    double qv = Fv / (wv * wv - wp * wp) * cos(tp), dqv = -Fv * wp / (wv * wv - wp * wp) * sin(tp);
+    double qp = Fp / (wp * wp - wv * wv) * cos(tv), dqp = -Fp * wv / (wp * wp - wv * wv) * sin(tv);
+    /* the same mechanism one order up: f* also carries c1 (psi' u)', whose fast
+       part (frequencies 2 omega_v, omega_v +- omega_p) the slow pitch mode feels
+       as a velocity P c1 (psi' u)_fast / Delta */
+    double dpsi = A->A_p * wp * cos(tp) + L->alpha_p * A->A_v * wv * cos(tv);
+    double u = L->alpha_v * A->A_p * sin(tp) + A->A_v * sin(tv) + A->A23;
+    double slow = L->alpha_v * A->A_p * A->A_p * wp * cos(tp) * sin(tp) + A->A23 * A->A_p * wp * cos(tp);
+    dqp += P * c1 / L->Delta * (dpsi * u - slow);
+    x[0] = qp + L->alpha_p * qv;
+    x[1] = dqp + L->alpha_p * dqv;
+    x[2] = L->alpha_v * qp + qv;
+    x[3] = L->alpha_v * dqp + dqv;
+}
+
+/* (52) from the state st at Dtheta with the gyroscopically forced part
+   removed (fixed point: the forced part depends on the free amplitudes). */
+int sv_improved_after(sv_solution *s, const double st[4], sv_error *err)
+{
+    sv_after *A = &s->a;
+    double free_st[4] = {st[0], st[1], st[2], st[3]}, x[4];
+    for (int it = 0; it < 8; it++) {
+        if (sv_after_from_state(s, free_st, 1, A, err))
+            return -1;
+        gyro_forced(s, A, x);
+        for (int k = 0; k < 4; k++)
+            free_st[k] = st[k] - x[k];
+    }
+    memcpy(A->start, st, sizeof A->start);
+    return 0;
+}
+
+int sv_improve(sv_solution *s, sv_error *err)
+{
+    if (s->opts.model != SV_EOM_PAPER)
+        return sv_fail(err, NULL, 0, "--form", "improved is built on the paper's (12)-(15) only (--model paper)");
+    sv_during *d = &s->d;
+    sv_during keep = *d;
+    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+    if (!ws)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    int rc = 0;
+    for (int j = 0; j < 8 && rc == 0; j++) {
+        res_ctx a = {s, j};
+        gsl_function F = {res_integrand, &a};
+        double r, er;
+        int st = gsl_integration_qag(&F, 0, s->c.dtheta, 1e-14, 1e-11, 1000, GSL_INTEG_GAUSS61, ws, &r, &er);
+        if (st == GSL_EROUND && er <= 1e-12 * (1 + fabs(r)))
+            st = GSL_SUCCESS;
+        if (st || !gsl_finite(r))
+            rc = sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of the improved (49) failed: %s", gsl_strerror(st));
+        (j < 4 ? d->F : d->G)[j & 3] = r / s->c.dtheta;
+    }
+    gsl_integration_workspace_free(ws);
+    if (rc)
+        return rc;
+    /* first-order variation of parameters in Cartesian elements: with unit
+       amplitude, sv_rates gives a' = <r cos tau>/omega and c = -<r sin tau>/omega,
+       so q(Dtheta) = A sin T + Dtheta (a' sin T + c cos T) and
+       q'(Dtheta)/omega = A cos T + Dtheta (a' cos T - c sin T), T = omega Dtheta + gamma:
+       linear in the residual, whatever A.  The secant A', gamma' through that
+       state give it in (51)'s layout (sv_handover_state reads it off). */
+    double ap, cp, av, cv;
+    sv_rates(&d->lin, d->F, d->G, 1.0, 1.0, &ap, &cp, &av, &cv);
+    const double th = s->c.dtheta;
+    double amp[2] = {d->A_p0, d->A_v0}, gam[2] = {d->gamma_p0, d->gamma_v0}, w[2] = {d->lin.omega_p, d->lin.omega_v};
+    double a1[2] = {ap, av}, c1[2] = {cp, cv}, dA[2], dg[2];
+    for (int m = 0; m < 2; m++) {
+        double T = w[m] * th + gam[m];
+        double q = amp[m] * sin(T) + th * (a1[m] * sin(T) + c1[m] * cos(T));
+        double qd = amp[m] * cos(T) + th * (a1[m] * cos(T) - c1[m] * sin(T));
+        double A1 = hypot(q, qd), tau = A1 > 0 ? atan2(q, qd) : T;
+        dA[m] = (A1 - amp[m]) / th;
+        dg[m] = remainder(tau - T, 2 * M_PI) / th;
+    }
+    d->dA_p = dA[0]; d->dgamma_p = dg[0]; d->dA_v = dA[1]; d->dgamma_v = dg[1];
+    double st[4];
+    sv_handover_state(s, st);
+    *d = keep; /* during the slew: (51) as printed by the paper */
+    return sv_improved_after(s, st, err);
+}

@@ -1,0 +1,43 @@
+/* improved.h -- an improved closed form in the paper's printed layout.
+ *
+ * The error budget (handover.h, report/claims.tex) finds that (51) hands a
+ * wrong state to (52) because f, g of (32)-(33) omit what the averaged
+ * linear model (22), (27) leaves out during the slew: the time-varying parts
+ * of the coefficients (alpha sweeps Dalpha while C13.. are slew means) and
+ * the forcing of the true slew (16) against its linearisation (29).
+ * sv_improve keeps every printed term of (51)/(52) and changes numbers only:
+ *   1. during the slew (51) is the paper's (its constant-rate polar form is a
+ *      fair fit inside the slew but a poor estimate of its end state);
+ *   2. the hand-over state is the first-order variation of parameters driven
+ *      by the *whole* residual of the exact (12)-(13) on the linear solution
+ *      (40), f_ex = -(M y'' + R)(theta, y_40) with alpha of (16), instead of
+ *      the truncated f, g (32)-(33) (these omit the time-varying parts of the
+ *      coefficients and of the slew forcing), integrated in Cartesian
+ *      elements (q = a sin + b cos: linear in the residual however small the
+ *      initial amplitude) rather than in amplitude/phase;
+ *   3. (52) reads its free amplitudes off that state after removing the part
+ *      that the velocity terms of (38)-(39) force at the other mode's
+ *      frequency (c1 u', c1 (psi' u)' in f*, -c2 psi' in g*): its displacement
+ *      is small, its velocity is not, and (52) would otherwise take it for
+ *      free pitch motion.  The rates of (38)-(39) are unchanged.
+ * The after-slew start state is stored in s->a.start, so (52) evaluated at
+ * Dtheta differs from it by that forced velocity: (51) and (52) do not join
+ * continuously at Dtheta.
+ * It is still a closed form: the coefficients come from quadratures of known
+ * functions (as (49) does), never from integrating the equations of motion.
+ * Called by sv_solve when opts.form == SV_FORM_IMPROVED; returns 0 or -1. */
+#ifndef SV_IMPROVED_H
+#define SV_IMPROVED_H
+
+#include "butenin.h"
+
+int sv_improve(sv_solution *s, sv_error *err);
+
+/* Item 3 alone: (52) of s (re)started from the state st at Dtheta. */
+int sv_improved_after(sv_solution *s, const double st[4], sv_error *err);
+
+/* The exact residual f_ex, g_ex at theta (0 <= theta <= Dtheta) on the
+   linear solution (40) of s->d. */
+void sv_residual_during(const sv_solution *s, double theta, double *f, double *g);
+
+#endif
