@@ -1,0 +1,44 @@
+#!/bin/bash
+# cli_claims.sh SLEWVOP -- issue 12 interfaces: --form, --handover, the JSON
+# handover key; defaults give today's bytes; errors.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
+PY=$(command -v python3 || echo /usr/bin/python3)
+
+# defaults are the paper's form and the closed hand-over, byte for byte
+for c in "solve cases/case6.ini" "solve cases/case6.ini --format json" "analytic cases/case6.ini --points 41" \
+         "trace cases/case6.ini" "sweep cases/case1.ini --vary r_v=60:70:2 -j 1"; do
+    cmp -s <("$S" $c 2>&1) <("$S" $c --form paper 2>&1) && ok "$c: default = --form paper" "issue 12 section 3" \
+        || bad "$c: default = --form paper" "issue 12 section 3" "bytes differ"
+    cmp -s <("$S" $c 2>&1) <("$S" $c --form improved 2>&1) && bad "$c --form improved changes something" "issue 12" "same bytes" \
+        || ok "$c --form improved changes the numbers" "issue 12 section 3"
+done
+for f in text json tsv; do
+    cmp -s <("$S" compare cases/case3.ini --format $f --points 101) <("$S" compare cases/case3.ini --format $f --points 101 --handover closed --form paper) \
+        && ok "compare --format $f: default = --handover closed --form paper" "issue 12 section 2" \
+        || bad "compare --format $f: default" "issue 12 section 2" "bytes differ"
+done
+# the handover key in both modes; exact leaves it (the error of (51)) and changes the after-slew error
+"$S" compare cases/case6.ini --to orbit --format json > "$T/c.json" 2>/dev/null
+"$S" compare cases/case6.ini --to orbit --format json --handover exact > "$T/e.json" 2>/dev/null
+if "$PY" - "$T/c.json" "$T/e.json" <<'PYEOF'
+import json, sys
+c, e = (json.load(open(p)) for p in sys.argv[1:3])
+assert c["handover"]["mode"] == "closed" and e["handover"]["mode"] == "exact"
+for k in ("psi", "dpsi", "u", "du"):
+    assert c["handover"][k] == e["handover"][k], k
+assert abs(c["handover"]["dpsi"]) > 1e-2            # the lead: 1.8e-2 in Case 6
+assert e["psi"]["max_after"] * 5 < c["psi"]["max_after"]
+assert e["psi"]["max_during"] == c["psi"]["max_during"]
+PYEOF
+then ok "compare json handover key in both modes; exact start cuts Case 6 after-slew error" "issue 12 section 2"
+else bad "compare json handover" "issue 12 section 2" "see above"; fi
+# help and errors
+for c in solve analytic compare trace sweep; do
+    "$S" $c --help | grep -q -- "--form paper|improved" && ok "$c --help documents --form" "house rules" || bad "$c --help --form" "house rules" "missing"
+done
+"$S" compare --help | grep -q -- "--handover closed|exact" && ok "compare --help documents --handover" "house rules" || bad "compare --help --handover" "house rules" "missing"
+expect_error "--form bogus" "solve: --form: 'bogus' is not paper or improved" solve cases/case1.ini --form bogus
+expect_error "--handover bogus" "compare: --handover: 'bogus' is not closed or exact" compare cases/case1.ini --handover bogus
+expect_error "--handover is compare's" "solve: " solve cases/case1.ini --handover exact

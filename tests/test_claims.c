@@ -1,0 +1,127 @@
+/* test_claims.c -- issue 12: the hand-over budget (handover.h) and the
+ * improved closed form (improved.h), each against an independent route:
+ * the numerical solution of (12)-(15), a second integration with another
+ * stepper, and the printed term list evaluated by hand. */
+#include "caseini.h"
+#include "check.h"
+#include "compare.h"
+#include "handover.h"
+#include "improved.h"
+#include "terms.h"
+
+static int load(int k, sv_form form, sv_solution *s)
+{
+    char path[64];
+    snprintf(path, sizeof path, "cases/case%d.ini", k);
+    sv_case c;
+    sv_error e;
+    sv_solve_opts o = {SV_STATE_VELOCITY, form};
+    if (sv_case_read(path, SV_RAD_PAPER, &c, &e) || sv_solve(&c, &o, s, &e)) {
+        printf("FAIL load case%d: %s [setup]\n", k, e.msg);
+        return -1;
+    }
+    return 0;
+}
+
+/* the printed term list, evaluated term by term as the printer writes it */
+static double eval_terms(const sv_solution *s, int after, int is_u, double th)
+{
+    sv_term t[SV_MAXTERMS];
+    int n = sv_terms(s, after, is_u, 15, t);
+    double v = 0;
+    for (int i = 0; i < n; i++) {
+        double x = t[i].has_coef ? t[i].coef : 1.0;
+        if (t[i].has_group)
+            x *= t[i].slope * th + t[i].amp;
+        if (t[i].has_sin)
+            x *= sin(t[i].freq * th + t[i].phase);
+        v += x;
+    }
+    return v;
+}
+
+int main(void)
+{
+    static sv_solution s, s2;
+    sv_error e;
+    const sv_integ_opts rk8 = {"rk8pd", 1e-10, 0}, rkf = {"rkf45", 1e-12, 0};
+    char name[96];
+
+    /* 1. the hand-over error against a second integration (rkf45, 1e-12) */
+    for (int k = 1; k <= 8; k++) {
+        if (load(k, SV_FORM_PAPER, &s))
+            continue;
+        double num[4], err[4], t[2] = {0, s.c.dtheta}, y[2][4];
+        if (sv_handover_error(&s, &rk8, num, err, &e) || sv_integrate(&s.c, &rkf, t, 2, y, NULL, &e)) {
+            printf("FAIL handover case%d: %s [setup]\n", k, e.msg);
+            continue;
+        }
+        for (int j = 0; j < 4; j++) {
+            snprintf(name, sizeof name, "case%d hand-over error[%d] = start of (52) - numerics (rkf45 route)", k, j);
+            check_abs(name, err[j], s.a.start[j] - y[1][j], 1e-7, "two steppers, tolerance 1e-10");
+        }
+        /* 2. --handover exact: (52) restarted from the numerical state meets it at Dtheta */
+        s2 = s;
+        if (sv_handover_exact(&s2, num, &e)) {
+            printf("FAIL handover exact case%d: %s [setup]\n", k, e.msg);
+            continue;
+        }
+        /* (52) at Dtheta itself, through its printed terms */
+        double p52 = eval_terms(&s2, 1, 0, s2.c.dtheta), u52 = eval_terms(&s2, 1, 1, s2.c.dtheta);
+        snprintf(name, sizeof name, "case%d exact hand-over: psi of (52) at Dtheta = numerical psi", k);
+        check_abs(name, p52, num[0], 1e-9, "(52) started from the numerical state");
+        snprintf(name, sizeof name, "case%d exact hand-over: u of (52) at Dtheta = numerical u", k);
+        check_abs(name, u52, num[2], 1e-9, "(52) started from the numerical state");
+    }
+
+    /* 3. the lead: the exact start cuts the after-slew pitch error in Cases 2,3,4,6,7 */
+    const int lead[] = {2, 3, 4, 6, 7};
+    for (int i = 0; i < 5; i++) {
+        int k = lead[i];
+        sv_comparison a, b;
+        if (load(k, SV_FORM_PAPER, &s))
+            continue;
+        double num[4], err[4];
+        s2 = s;
+        if (sv_compare(&s, &rk8, 2 * M_PI, 1001, 0, &a, &e) || sv_handover_error(&s2, &rk8, num, err, &e) ||
+            sv_handover_exact(&s2, num, &e) || sv_compare(&s2, &rk8, 2 * M_PI, 1001, 0, &b, &e)) {
+            printf("FAIL lead case%d: %s [setup]\n", k, e.msg);
+            continue;
+        }
+        snprintf(name, sizeof name, "case%d after-slew pitch error, exact start x 5 < closed start", k);
+        check_below(name, 5 * b.psi.max_after, a.psi.max_after, "issue 12 lead: 7-60x");
+    }
+
+    /* 4. improved: printed terms = evaluated closed form; better hand-over;
+          the goal over one orbit, and no case worse than the paper's form */
+    double worst = 0;
+    for (int k = 1; k <= 8; k++) {
+        if (load(k, SV_FORM_IMPROVED, &s2) || load(k, SV_FORM_PAPER, &s))
+            continue;
+        double dmax = 0;
+        for (int j = 0; j <= 400; j++) {
+            double th = 2 * M_PI * j / 400.0, y[4];
+            sv_closed_form(&s2, th, y);
+            int after = th > s2.c.dtheta;
+            dmax = fmax(dmax, fabs(eval_terms(&s2, after, 0, th) - y[0]));
+            dmax = fmax(dmax, fabs(eval_terms(&s2, after, 1, th) - y[2]));
+        }
+        snprintf(name, sizeof name, "case%d improved: printed terms minus evaluated closed form (psi, u)", k);
+        check_abs(name, dmax, 0.0, 1e-12, "sv_terms is what solve prints");
+        double num[4], ep[4], ei[4];
+        if (sv_handover_error(&s, &rk8, num, ep, &e) || sv_handover_error(&s2, &rk8, num, ei, &e))
+            continue;
+        snprintf(name, sizeof name, "case%d improved hand-over: |psi' error| x 5 < paper's", k);
+        check_below(name, 5 * fabs(ei[1]), fabs(ep[1]) + 1e-6, "first-order state of the whole residual");
+        sv_comparison a, b;
+        if (sv_compare(&s, &rk8, 2 * M_PI, 2001, 0, &a, &e) || sv_compare(&s2, &rk8, 2 * M_PI, 2001, 0, &b, &e))
+            continue;
+        snprintf(name, sizeof name, "case%d improved psi.relative over one orbit <= paper's", k);
+        check_below(name, b.psi.relative, a.psi.relative * (1 + 1e-9), "issue 12 section 3");
+        snprintf(name, sizeof name, "case%d improved u.relative over one orbit <= paper's", k);
+        check_below(name, b.u.relative, a.u.relative * (1 + 1e-9), "issue 12 section 3");
+        worst = fmax(worst, b.psi.relative);
+    }
+    check_below("improved: worst psi.relative over one orbit, Cases 1-8", worst, 0.06, "issue 12 goal");
+    return check_done("test_claims");
+}
