@@ -15,7 +15,7 @@ static int load(int k, sv_form form, sv_solution *s)
     snprintf(path, sizeof path, "cases/case%d.ini", k);
     sv_case c;
     sv_error e;
-    sv_solve_opts o = {SV_STATE_VELOCITY, form};
+    sv_solve_opts o = {.state = SV_STATE_VELOCITY, .form = form};
     if (sv_case_read(path, SV_RAD_PAPER, &c, &e) || sv_solve(&c, &o, s, &e)) {
         printf("FAIL load case%d: %s [setup]\n", k, e.msg);
         return -1;
@@ -44,7 +44,7 @@ int main(void)
 {
     static sv_solution s, s2;
     sv_error e;
-    const sv_integ_opts rk8 = {"rk8pd", 1e-10, 0}, rkf = {"rkf45", 1e-12, 0};
+    const sv_integ_opts rk8 = {.stepper = "rk8pd", .tol = 1e-10}, rkf = {.stepper = "rkf45", .tol = 1e-12};
     char name[96];
 
     /* 1. the hand-over error against a second integration (rkf45, 1e-12) */
