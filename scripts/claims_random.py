@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""claims_random.py SLEWVOP N SEED DIR -- the improved closed form on random spacecraft.
+
+Draws N spacecraft (a fixed seed, so the same bytes every build) from ranges
+around the paper's cases -- none of them one of the 8 cases -- writes each as a
+case file in DIR, and runs `compare --to orbit --format json` with --form
+paper and --form improved.  Prints TSV: the drawn values, psi.relative and
+u.relative of both forms, and a status (ok, or the first word of the error).
+Standard library only."""
+import json, os, random, subprocess, sys
+
+RANGES = [  # key, low, high, unit
+    ("epsilon", 0.005, 0.05, ""), ("length_ratio", 1.5, 6.0, ""), ("r_v", 30.0, 200.0, ""),
+    ("J03", 0.5, 0.9, ""), ("alpha0", 0.0, 90.0, "deg"), ("delta_alpha", 10.0, 60.0, "deg"),
+    ("delta_theta", 3.0, 15.0, "deg"), ("psi", -0.1, 0.1, "rad"), ("u", -0.1, 0.1, ""),
+]
+
+
+def case_text(v):
+    g = lambda k: "%.6g%s" % (v[k], (" " + dict((r[0], r[3]) for r in RANGES)[k]).rstrip())
+    return ("[case]\ntitle = random spacecraft\n[spacecraft]\nepsilon = %s\nlength_ratio = %s\nr_v = %s\n"
+            "J01 = 0.1\nJ02 = 0.5\nJ03 = %s\n[slew]\nalpha0 = %s\ndelta_alpha = %s\ndelta_theta = %s\n"
+            "[initial]\npsi = %s\ndpsi = 0\nu = %s\ndu = 0\n") % tuple(
+                g(k) for k in ("epsilon", "length_ratio", "r_v", "J03", "alpha0", "delta_alpha", "delta_theta", "psi", "u"))
+
+
+def rel(sv, path, form):
+    p = subprocess.run([sv, "compare", path, "--to", "orbit", "--format", "json", "--form", form],
+                       capture_output=True, text=True)
+    if p.returncode:
+        return None, (p.stderr.split(":")[-1].strip().split() or ["error"])[0]
+    d = json.loads(p.stdout)
+    return (d["psi"]["relative"], d["u"]["relative"]), "ok"
+
+
+def main(argv):
+    sv, n, seed, out = argv[1], int(argv[2]), int(argv[3]), argv[4]
+    os.makedirs(out, exist_ok=True)
+    rng = random.Random(seed)
+    print("# " + " ".join(r[0] for r in RANGES) + " paper_psi_rel paper_u_rel improved_psi_rel improved_u_rel status")
+    for i in range(n):
+        v = {k: lo + (hi - lo) * rng.random() for k, lo, hi, _ in RANGES}
+        path = os.path.join(out, "r%03d.ini" % i)
+        with open(path, "w") as f:
+            f.write(case_text(v))
+        a, sa = rel(sv, path, "paper")
+        b, sb = rel(sv, path, "improved")
+        vals = " ".join("%.6g" % v[r[0]] for r in RANGES)
+        if a and b:
+            print("%s %.6e %.6e %.6e %.6e ok" % (vals, a[0], a[1], b[0], b[1]))
+        else:
+            print("%s - - - - %s" % (vals, sa if sa != "ok" else sb))
+
+
+if __name__ == "__main__":
+    main(sys.argv)
