@@ -277,7 +277,9 @@ void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
  * ((40!)^3 41) < 1e-50, so the sum is exact to round-off however many
  * periods the slew holds (a stiff beam, r_v up to 1e4, has thousands; an
  * adaptive rule (QAG) stalls there on round-off).  The eight averages share
- * the nodes, so f, g are evaluated once per node. */
+ * the nodes, so f, g are evaluated once per node.  The improved residual
+ * (improved.h) is smooth, not polynomial, with the same frequencies: the
+ * same panels resolve it. */
 enum { NGL = 20 };
 
 static double fastest_component(const sv_solution *s)
@@ -289,7 +291,7 @@ static double fastest_component(const sv_solution *s)
     return 4 * wmax + 2 * fabs(s->c.dalpha / s->c.dtheta) + 4 * M_PI / s->c.dtheta;
 }
 
-static int slew_averages_FG(sv_solution *s, sv_error *err)
+int sv_slew_averages(const sv_solution *s, sv_fg_fn fg, double F[4], double G[4], sv_error *err)
 {
     const sv_during *d = &s->d;
     const double T = s->c.dtheta;
@@ -309,7 +311,7 @@ static int slew_averages_FG(sv_solution *s, sv_error *err)
         double part[8] = {0};
         for (int i = 0; i < NGL; i++) {
             double th = h * ((double)k + x[i]), f, g;
-            sv_fg_during(s, th, &f, &g);
+            fg(s, th, &f, &g);
             double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
             double m[4] = {sin(t1), cos(t1), sin(t2), cos(t2)};
             for (int j = 0; j < 4; j++) {
@@ -324,7 +326,7 @@ static int slew_averages_FG(sv_solution *s, sv_error *err)
         double r = sum[j] / (double)n; /* the average: h sum / T */
         if (!gsl_finite(r))
             return sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of (49) is not finite");
-        (j < 4 ? s->d.F : s->d.G)[j & 3] = r;
+        (j < 4 ? F : G)[j & 3] = r;
     }
     return 0;
 }
@@ -520,7 +522,7 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
     /* initial amplitudes and phases: invert (40) at theta = 0 */
     if (sv_initial_amplitudes(&d->lin, d->f, c, &d->A_p0, &d->gamma_p0, &d->A_v0, &d->gamma_v0, err))
         return -1;
-    if (slew_averages_FG(s, err))                       /* (49) */
+    if (sv_slew_averages(s, sv_fg_during, s->d.F, s->d.G, err))                       /* (49) */
         return -1;
     sv_rates(&d->lin, d->F, d->G, d->A_p0, d->A_v0, &d->dA_p, &d->dgamma_p, &d->dA_v, &d->dgamma_v); /* (50) */
 

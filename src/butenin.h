@@ -111,6 +111,11 @@ void sv_handover_state(const sv_solution *s, double st[4]);
 /* (52) (re)started from the state st at Dtheta: A13*, A23*, amplitudes,
    phases and (with_rates) the phase-averaged rates of (38)-(39). */
 int sv_after_from_state(const sv_solution *s, const double st[4], int with_rates, sv_after *A, sv_error *err);
+/* (49): slew averages (1/Dtheta) int f sin t1, f cos t1, f sin t2, f cos t2
+   (F) and the same for g (G), t = omega theta + gamma(0) of s->d, by GSL
+   quadrature of the given right-hand sides (sv_fg_during for the paper's). */
+typedef void (*sv_fg_fn)(const sv_solution *s, double theta, double *f, double *g);
+int sv_slew_averages(const sv_solution *s, sv_fg_fn fg, double F[4], double G[4], sv_error *err);
 /* (50): the rates from averages F, G of the right-hand sides. */
 void sv_rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
               double *dAp, double *dgp, double *dAv, double *dgv);

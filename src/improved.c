@@ -2,8 +2,6 @@
 #include "improved.h"
 #include "eom.h"
 #include "slew.h"
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <gsl/gsl_math.h>
 #include <string.h>
 
@@ -28,23 +26,6 @@ void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
     sv_eom_slew_parts(&m, sl.a, sl.da, sl.dda, y, M, R);
     *f = -(M[0][0] * ddp + M[0][1] * ddu + R[0]);
     *g = -(M[1][0] * ddp + M[1][1] * ddu + R[1]);
-}
-
-typedef struct {
-    const sv_solution *s;
-    int which;
-} res_ctx;
-
-static double res_integrand(double th, void *p)
-{
-    const res_ctx *a = p;
-    const sv_during *d = &a->s->d;
-    double f, g;
-    sv_residual_during(a->s, th, &f, &g);
-    double t1 = d->lin.omega_p * th + d->gamma_p0, t2 = d->lin.omega_v * th + d->gamma_v0;
-    int j = a->which & 3;
-    double w = j == 0 ? sin(t1) : j == 1 ? cos(t1) : j == 2 ? sin(t2) : cos(t2);
-    return (a->which < 4 ? f : g) * w;
 }
 
 /* The linear gyroscopic terms of (38)-(39), f* = c1 u' + ..., g* = -c2 psi' + ...
@@ -103,24 +84,8 @@ int sv_improve(sv_solution *s, sv_error *err)
         return sv_fail(err, NULL, 0, "--form", "improved is built on the paper's (12)-(15) only (--model paper)");
     sv_during *d = &s->d;
     sv_during keep = *d;
-    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
-    if (!ws)
-        return sv_fail(err, NULL, 0, NULL, "out of memory");
-    int rc = 0;
-    for (int j = 0; j < 8 && rc == 0; j++) {
-        res_ctx a = {s, j};
-        gsl_function F = {res_integrand, &a};
-        double r, er;
-        int st = gsl_integration_qag(&F, 0, s->c.dtheta, 1e-14, 1e-11, 1000, GSL_INTEG_GAUSS61, ws, &r, &er);
-        if (st == GSL_EROUND && er <= 1e-12 * (1 + fabs(r)))
-            st = GSL_SUCCESS;
-        if (st || !gsl_finite(r))
-            rc = sv_fail(err, NULL, 0, j < 4 ? "F" : "G", "quadrature of the improved (49) failed: %s", gsl_strerror(st));
-        (j < 4 ? d->F : d->G)[j & 3] = r / s->c.dtheta;
-    }
-    gsl_integration_workspace_free(ws);
-    if (rc)
-        return rc;
+    if (sv_slew_averages(s, sv_residual_during, d->F, d->G, err))
+        return -1;
     /* first-order variation of parameters in Cartesian elements: with unit
        amplitude, sv_rates gives a' = <r cos tau>/omega and c = -<r sin tau>/omega,
        so q(Dtheta) = A sin T + Dtheta (a' sin T + c cos T) and
