@@ -225,11 +225,15 @@ static const char help_compare[] =
     "         [--tol T] [--stepper S] [--format text|json|tsv] [-o FILE]\n"
     "\n"
     "The closed form (51)/(52) and the linear solution (40) against the numerical\n"
-    "solution of (12)-(15) on N evenly spaced points (default 2001) to END\n"
-    "(default twelfth): for psi and u the max and RMS error, the max during and\n"
-    "after the slew, the response amplitude (half the peak-to-peak of the\n"
-    "numerical response) and max/amplitude.  --format tsv writes the series\n"
-    "'# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for plotting.\n"
+    "solution of (12)-(15) on N evenly spaced points to END (default twelfth):\n"
+    "for psi and u the max and RMS error, the max during and after the slew\n"
+    "(max_after null, '-' in text, when END is within the slew), the response\n"
+    "amplitude (half the peak-to-peak of the numerical response) and\n"
+    "max/amplitude.  N is 2001, or more when needed for 20 points per period of\n"
+    "the fastest component (omega_v, the forcing omega_i, after the slew\n"
+    "omega*_v); a --points below that is used but warned about.  --format tsv\n"
+    "writes the series '# theta psi_num psi_ana psi_lin u_num u_ana u_lin' for\n"
+    "plotting.\n"
     "  --model paper|derived|full  the equations: the closed form and numerics of\n"
     "                  (12)-(15) (paper, default), of the derived equations\n"
     "                  (derived), or the derived closed form against the numerics\n"
@@ -252,15 +256,18 @@ static const char help_trace[] =
 
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
-    "         [--radians paper|exact] [-j N] [-o FILE]\n"
+    "         [--radians paper|exact] [--points N] [-j N] [-o FILE]\n"
     "\n"
     "Solves and integrates the case at every point of a grid over one or two\n"
     "case values (N points from FROM to TO inclusive, in the case file's units:\n"
     "e.g. --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4) and writes TSV:\n"
     "a '#' header naming the columns (the varied values, then psi_max psi_rel\n"
     "u_max u_rel status), one row per point, the first KEY varying slowest.\n"
-    "Errors are against the numerical solution over 1/12 orbit (401 points);\n"
+    "Errors are against the numerical solution over 1/12 orbit (401 points, or\n"
+    "more when needed for 20 points per period of the fastest component);\n"
     "_rel is max error over half the peak-to-peak of the numerical response.\n"
+    "  --points N  points per comparison instead (a warning counts the grid\n"
+    "        points where N gives fewer than 20 per period)\n"
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n"
     "  --form paper|improved  which closed form (see solve --help; default paper)\n";
@@ -749,8 +756,6 @@ static int cmd_compare(opts *o)
 {
     if (pick_format(o, "text", "text json tsv"))
         return 1;
-    if (!o->points)
-        o->points = 2001;
     sv_case c;
     static sv_solution s;
     if (load_and_solve(o, &c, &s))
@@ -759,6 +764,14 @@ static int cmd_compare(opts *o)
     double end;
     if (resolve_end(o, &c, &end))
         return 1;
+    /* enough points for the fastest component, unless --points says otherwise */
+    long need = sv_compare_points(&s, end, 2);
+    if (!o->points)
+        o->points = need > 2001 ? need : 2001;
+    else if (o->points < need)
+        fprintf(stderr, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per period of the "
+                        "fastest component (omega = %.6g); %ld would resolve it\n",
+                o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end), need);
     sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = 0, .model = o->model};
     sv_comparison cmp;
     sv_error e;
@@ -820,10 +833,16 @@ static int cmd_sweep(opts *o)
     long jobs = o->jobs ? o->jobs : sysconf(_SC_NPROCESSORS_ONLN);
     sv_buf b;
     sv_buf_init(&b);
-    if (sv_sweep(&c, o->rad, o->form, v, o->nvary, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b, &e)) {
+    long coarse = 0;
+    if (sv_sweep(&c, o->rad, o->form, v, o->nvary, o->points, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b,
+                 &coarse, &e)) {
         sv_buf_free(&b);
         return report(NULL, &e);
     }
+    if (coarse)
+        fprintf(stderr, "slewvop: warning: %s: --points %ld is too coarse at %ld grid point%s: fewer than %d points per "
+                        "period of the fastest component\n", o->pos[0], o->points, coarse, coarse == 1 ? "" : "s",
+                SV_POINTS_PER_PERIOD);
     return finish(o, &b);
 }
 
@@ -857,7 +876,7 @@ static const command commands[] = {
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
     {"trace", cmd_trace, 1, "--radians --format -o --start --model --form",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
-    {"sweep", cmd_sweep, 1, "--radians --vary -j -o --form",
+    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},

@@ -8,14 +8,17 @@ static void stats(const sv_solution *s, const double *t, double (*num)[4], doubl
                   sv_err_stats *st)
 {
     double mx = 0, ss = 0, md = 0, ma = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
+    int after = 0;
     for (size_t j = 0; j < n; j++) {
         double d = fabs(ana[j][c] - num[j][c]);
         mx = fmax(mx, d);
         ss += d * d;
         if (t[j] <= s->c.dtheta)
             md = fmax(md, d);
-        else
+        else {
             ma = fmax(ma, d);
+            after = 1;
+        }
         lo = fmin(lo, num[j][c]);
         hi = fmax(hi, num[j][c]);
     }
@@ -23,8 +26,26 @@ static void stats(const sv_solution *s, const double *t, double (*num)[4], doubl
     st->rms = sqrt(ss / (double)n);
     st->max_during = md;
     st->max_after = ma;
+    st->has_after = after;
     st->amplitude = 0.5 * (hi - lo);
     st->relative = st->amplitude > 0 ? mx / st->amplitude : 0.0;
+}
+
+double sv_fastest_frequency(const sv_solution *s, double end)
+{
+    const sv_during *d = &s->d;
+    double w = fmax(fabs(d->lin.omega_p + d->dgamma_p), fabs(d->lin.omega_v + d->dgamma_v));
+    for (int i = 0; i < SV_NFORCE; i++)
+        w = fmax(w, fabs(d->f[i].omega));
+    if (end > s->c.dtheta)
+        w = fmax(w, fmax(fabs(s->a.lin.omega_p + s->a.dgamma_p), fabs(s->a.lin.omega_v + s->a.dgamma_v)));
+    return w;
+}
+
+long sv_compare_points(const sv_solution *s, double end, long lo)
+{
+    double n = ceil(SV_POINTS_PER_PERIOD * sv_fastest_frequency(s, end) * end / (2 * M_PI)) + 1;
+    return n > (double)lo ? (n < 1e8 ? (long)n : 100000000L) : lo;
 }
 
 int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t n, int keep,

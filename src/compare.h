@@ -6,7 +6,17 @@
  * with zero rates, started from (40)).  For psi and u it reports the max and
  * RMS error over the span, the max during (theta <= Dtheta) and after the
  * slew, the response amplitude (half the peak-to-peak of the numerical
- * response) and max / amplitude.  Optionally keeps the series. */
+ * response) and max / amplitude.  Optionally keeps the series.  When no
+ * point lies after the slew (end <= Dtheta), has_after = 0 and max_after is
+ * absent (JSON null), not 0.
+ *
+ * Sampling: sv_compare_points is the number of evenly spaced points on
+ * [0, end] that gives at least SV_POINTS_PER_PERIOD points per period of the
+ * fastest component of the response (sv_fastest_frequency: the largest of
+ * omega_p + gamma'_p, omega_v + gamma'_v and the forcing |omega_i| during the
+ * slew, and omega*_p + gamma'*_p, omega*_v + gamma'*_v after it), or lo
+ * when that is more.  compare and sweep take it unless --points is given,
+ * and warn when a given --points is below it. */
 #ifndef SV_COMPARE_H
 #define SV_COMPARE_H
 
@@ -15,7 +25,12 @@
 
 typedef struct {
     double max, rms, max_during, max_after, amplitude, relative;
+    int has_after; /* a point after the slew: max_after is meaningful */
 } sv_err_stats;
+
+#define SV_POINTS_PER_PERIOD 20
+double sv_fastest_frequency(const sv_solution *s, double end);
+long sv_compare_points(const sv_solution *s, double end, long lo);
 
 typedef struct {
     sv_err_stats psi, u;         /* corrected (51)/(52) */

@@ -1,6 +1,7 @@
 /* results.c -- check and compare layouts (see results.h). */
 #include "results.h"
 #include <gsl/gsl_math.h>
+#include <stdio.h>
 
 void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
                       const char *ledger, const char *tag, const sv_check_result *res)
@@ -25,17 +26,24 @@ void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, 
                   res->n, res->nmatch, res->nexplained, res->nunexplained);
 }
 
+/* max_after: null (JSON) or '-' (text) when the span ends before the slew */
 static void jstats(sv_buf *b, const char *key, const sv_err_stats *s, int comma)
 {
-    sv_buf_printf(b, "\"%s\": {\"max\": %.6e, \"rms\": %.6e, \"max_during\": %.6e, \"max_after\": %.6e, "
+    char after[32] = "null";
+    if (s->has_after)
+        snprintf(after, sizeof after, "%.6e", s->max_after);
+    sv_buf_printf(b, "\"%s\": {\"max\": %.6e, \"rms\": %.6e, \"max_during\": %.6e, \"max_after\": %s, "
                      "\"amplitude\": %.6e, \"relative\": %.6e}%s",
-                  key, s->max, s->rms, s->max_during, s->max_after, s->amplitude, s->relative, comma ? ", " : "");
+                  key, s->max, s->rms, s->max_during, after, s->amplitude, s->relative, comma ? ", " : "");
 }
 
 static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
 {
-    sv_buf_printf(b, "%-12s %11.3e %11.3e %11.3e %11.3e %11.3e %9.3f\n", label, s->max, s->rms, s->max_during,
-                  s->max_after, s->amplitude, s->relative);
+    char after[32] = "-";
+    if (s->has_after)
+        snprintf(after, sizeof after, "%.3e", s->max_after);
+    sv_buf_printf(b, "%-12s %11.3e %11.3e %11.3e %11s %11.3e %9.3f\n", label, s->max, s->rms, s->max_during,
+                  after, s->amplitude, s->relative);
 }
 
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,

@@ -79,6 +79,7 @@ int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mo
 
 typedef struct {
     double psi_max, psi_rel, u_max, u_rel;
+    int coarse; /* the given --points is below sv_compare_points */
     char status[96];
 } point_result;
 
@@ -88,6 +89,7 @@ typedef struct {
     sv_form form;
     const sv_vary *v;
     int nv;
+    long points; /* --points, or 0: sv_compare_points with SV_SWEEP_POINTS at least */
     long total, next, done;
     point_result *res;
     int progress;
@@ -97,6 +99,16 @@ typedef struct {
 static double grid_value(const sv_vary *v, long i)
 {
     return v->n == 1 ? v->from : v->from + (v->to - v->from) * (double)i / (double)(v->n - 1);
+}
+
+/* the points of one comparison over 1/12 orbit (see compare.h) */
+static long points_for(const sweep_ctx *x, const sv_solution *s, point_result *r)
+{
+    long need = sv_compare_points(s, M_PI / 6, 2);
+    if (!x->points)
+        return need > SV_SWEEP_POINTS ? need : SV_SWEEP_POINTS;
+    r->coarse = x->points < need;
+    return x->points;
 }
 
 static void one_point(const sweep_ctx *x, long idx, point_result *r)
@@ -129,7 +141,7 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         for (char *p = q; *p; p++)
             if (*p == ' ') *p = '_';
         snprintf(r->status, sizeof r->status, "degenerate:%s", q);
-    } else if (sv_compare(s, &io, M_PI / 6, SV_SWEEP_POINTS, 0, &cmp, &e)) {
+    } else if (sv_compare(s, &io, M_PI / 6, (size_t)points_for(x, s, r), 0, &cmp, &e)) {
         strcpy(r->status, "integrator-failed");
     } else {
         r->psi_max = cmp.psi.max;
@@ -161,15 +173,15 @@ static void *worker(void *p)
     return NULL;
 }
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, int jobs, int progress,
-             sv_buf *out, sv_error *err)
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, long points, int jobs,
+             int progress, sv_buf *out, long *coarse, sv_error *err)
 {
     long total = 1;
     for (int k = 0; k < nv; k++)
         total *= v[k].n;
     if (total > SV_SWEEP_MAXN)
         return sv_fail(err, NULL, 0, "--vary", "%ld grid points is more than %d", total, SV_SWEEP_MAXN);
-    sweep_ctx x = {base, mode, form, v, nv, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
+    sweep_ctx x = {base, mode, form, v, nv, points, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
@@ -206,6 +218,9 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_v
         else
             sv_buf_printf(out, "-\t-\t-\t-\t%s\n", r->status);
     }
+    *coarse = 0;
+    for (long idx = 0; idx < total; idx++)
+        *coarse += x.res[idx].coarse;
     free(x.res);
     return 0;
 }

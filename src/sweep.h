@@ -5,7 +5,10 @@
  * file's units (angles need deg or rad, e.g. delta_theta=5deg:10deg:4).
  * Each point: the case with the varied values (degrees converted with the
  * --radians mode), validated, solved, and compared with the numerical
- * solution over 1/12 orbit (SV_SWEEP_POINTS points).  Rows come out in grid
+ * solution over 1/12 orbit (points: SV_SWEEP_POINTS, or more when needed
+ * for 20 per period of the fastest component (sv_compare_points); a given
+ * points > 0 is used as it is, and *coarse counts the grid points where it
+ * is below that need).  Rows come out in grid
  * order (first KEY slowest) whatever the number of worker threads, so the
  * output bytes do not depend on -j.  A point that is out of range or
  * degenerate gets its reason in the status column and '-' for its errors. */
@@ -32,7 +35,7 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err);
 /* Set one case value given in file units (is_deg for angles). */
 int sv_case_set(sv_case *c, const char *key, double value, int is_deg, sv_radians_mode mode, sv_error *err);
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, int jobs, int progress,
-             sv_buf *out, sv_error *err);
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, long points, int jobs,
+             int progress, sv_buf *out, long *coarse, sv_error *err);
 
 #endif
