@@ -24,6 +24,7 @@
 #include "integrator.h"
 #include "modes.h"
 #include "output.h"
+#include "warmup.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_version.h>
@@ -861,6 +862,43 @@ static int cmd_params(opts *o)
     return finish(o, &b);
 }
 
+/* ---- warmup ---- */
+
+static const char help_warmup[] =
+    "usage: slewvop warmup [--to THETA] [--points N] [--format tsv|json] [-o FILE]\n"
+    "\n"
+    "The paper's method on one degree of freedom, x'' + x = 0.05 (-2 x' - x^3),\n"
+    "x(0) = 1, x'(0) = 0 (a damped Duffing oscillator), from 0 to THETA (radians,\n"
+    "default 4 pi: two cycles) on N points (default 801).  The rates A', gamma' of\n"
+    "Butenin's velocity form are averaged over one period with the initial\n"
+    "amplitude and phase (GSL quadrature), as (49)-(50) do, and the solution is\n"
+    "(A(0) + A' theta) sin((1 + gamma') theta + gamma(0)), as (51).\n"
+    "  tsv : theta x_numerical x_generating x_method x_averaged envelope_method\n"
+    "        envelope_averaged (numerical: GSL rk8pd at 1e-12; averaged: first-order\n"
+    "        averaging, A = A(0) exp(-0.05 theta)).\n"
+    "  json: the rates (quadrature and closed form), the rates averaged over\n"
+    "        windows of 0.04, 0.25, 0.5 and 1 period, the small parameter\n"
+    "        max|eps f|/(omega^2 A(0)), and the largest errors against the numerics.\n";
+
+static int cmd_warmup(opts *o)
+{
+    if (pick_format(o, "tsv", "tsv json"))
+        return 1;
+    double end = 4 * M_PI;
+    if (strcmp(o->to, "twelfth") != 0 && (parse_double(o->to, &end) || !(end > 0) || end > 1000))
+        return usage(o, "--to: '%s' is not a number of radians in (0, 1000]", o->to);
+    sv_warmup_problem p = sv_warmup_default();
+    sv_warmup_result r;
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_error e;
+    if (sv_warmup(&p, end, (size_t)(o->points ? o->points : 801), strcmp(o->format, "json") == 0, &b, &r, &e)) {
+        sv_buf_free(&b);
+        return report(NULL, &e);
+    }
+    return finish(o, &b);
+}
+
 /* ---- the commands table ---- */
 
 static const command commands[] = {
@@ -880,6 +918,8 @@ static const command commands[] = {
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},
+    {"warmup", cmd_warmup, 0, "--to --points --format -o",
+     "warmup               the method on one degree of freedom (the report's warm-up)", help_warmup},
     {NULL, NULL, 0, NULL, NULL, NULL},
 };
 

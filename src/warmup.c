@@ -1,0 +1,173 @@
+/* warmup.c -- the one-degree-of-freedom warm-up (see warmup.h). */
+#include "warmup.h"
+#include "integrator.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_odeiv2.h>
+#include <math.h>
+#include <stdlib.h>
+
+sv_warmup_problem sv_warmup_default(void)
+{
+    /* small damping and a hardening spring: both rates are visible over two cycles */
+    sv_warmup_problem p = {1.0, 0.05, 1.0, 1.0, 1.0, 0.0};
+    return p;
+}
+
+static double force(const sv_warmup_problem *p, double x, double v)
+{
+    return -2 * p->mu * v - p->beta * x * x * x;
+}
+
+static void initial(const sv_warmup_problem *p, double *a, double *g)
+{
+    /* x0 = A sin g, v0 = A omega cos g */
+    *a = hypot(p->x0, p->v0 / p->omega);
+    *g = atan2(p->x0, p->v0 / p->omega);
+}
+
+typedef struct {
+    const sv_warmup_problem *p;
+    double a, g;
+    int which; /* 0: A' integrand, 1: A gamma' integrand */
+} rate_ctx;
+
+static double rate_integrand(double th, void *params)
+{
+    const rate_ctx *c = params;
+    double tau = c->p->omega * th + c->g;
+    double x = c->a * sin(tau), v = c->a * c->p->omega * cos(tau);
+    double ef = c->p->eps * force(c->p, x, v) / c->p->omega;
+    return c->which ? -ef * sin(tau) : ef * cos(tau);
+}
+
+int sv_warmup_rates(const sv_warmup_problem *p, double w, double *da, double *dg, sv_error *err)
+{
+    rate_ctx c = {p, 0, 0, 0};
+    initial(p, &c.a, &c.g);
+    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(200);
+    if (!ws)
+        return sv_fail(err, NULL, 0, NULL, "warmup: out of memory");
+    double out[2], abserr;
+    int rc = 0;
+    for (int k = 0; k < 2 && !rc; k++) {
+        c.which = k;
+        gsl_function F = {rate_integrand, &c};
+        int s = gsl_integration_qag(&F, 0, w, 1e-14, 1e-12, 200, GSL_INTEG_GAUSS61, ws, &out[k], &abserr);
+        if (s)
+            rc = sv_fail(err, NULL, 0, NULL, "warmup: averages: %s", gsl_strerror(s));
+    }
+    gsl_integration_workspace_free(ws);
+    if (rc)
+        return rc;
+    *da = out[0] / w;
+    *dg = out[1] / (w * c.a);
+    return 0;
+}
+
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+    (void)t;
+    const sv_warmup_problem *p = params;
+    dydt[0] = y[1];
+    dydt[1] = -p->omega * p->omega * y[0] + p->eps * force(p, y[0], y[1]);
+    return GSL_SUCCESS;
+}
+
+int sv_warmup_numerical(const sv_warmup_problem *p, const double *theta, size_t n, double *x, sv_error *err)
+{
+    gsl_odeiv2_system sys = {rhs, NULL, 2, (void *)p};
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 1e-12);
+    if (!d)
+        return sv_fail(err, NULL, 0, NULL, "warmup: out of memory");
+    double y[2] = {p->x0, p->v0}, t = 0;
+    int rc = 0;
+    for (size_t i = 0; i < n && !rc; i++) {
+        if (theta[i] > t) {
+            int s = gsl_odeiv2_driver_apply(d, &t, theta[i], y);
+            if (s)
+                rc = sv_fail(err, NULL, 0, NULL, "warmup: integrator at theta = %g: %s", t, gsl_strerror(s));
+        }
+        x[i] = y[0];
+    }
+    gsl_odeiv2_driver_free(d);
+    return rc;
+}
+
+/* first-order averaging with A' = -eps mu A, gamma' = 3 eps beta A^2/(8 omega) */
+static void averaged(const sv_warmup_problem *p, double a0, double g0, double th, double *a, double *g)
+{
+    double k = p->eps * p->mu;
+    *a = a0 * exp(-k * th);
+    double c = 3 * p->eps * p->beta * a0 * a0 / (8 * p->omega);
+    *g = g0 + (k > 0 ? c * (1 - exp(-2 * k * th)) / (2 * k) : c * th);
+}
+
+int sv_warmup(const sv_warmup_problem *p, double end, size_t n, int json, sv_buf *b,
+              sv_warmup_result *r, sv_error *err)
+{
+    initial(p, &r->a0, &r->g0);
+    double period = 2 * M_PI / p->omega;
+    if (sv_warmup_rates(p, period, &r->da, &r->dg, err))
+        return -1;
+    r->da_exact = -p->eps * p->mu * r->a0;
+    r->dg_exact = 3 * p->eps * p->beta * r->a0 * r->a0 / (8 * p->omega);
+    static const double wins[4] = {0.04, 0.25, 0.5, 1.0};
+    r->nwin = 4;
+    for (size_t k = 0; k < 4; k++) {
+        r->win[k] = wins[k];
+        if (sv_warmup_rates(p, wins[k] * period, &r->win_da[k], &r->win_dg[k], err))
+            return -1;
+    }
+    double *th = malloc(n * sizeof *th), *xn = malloc(n * sizeof *xn);
+    if (!th || !xn) {
+        free(th);
+        free(xn);
+        return sv_fail(err, NULL, 0, NULL, "warmup: out of memory");
+    }
+    sv_theta_grid(end, n, th);
+    int rc = sv_warmup_numerical(p, th, n, xn, err);
+    r->small = r->err_generating = r->err_method = r->err_averaged = r->err_method_first = 0;
+    if (!rc && b && !json)
+        sv_buf_puts(b, "# theta x_numerical x_generating x_method x_averaged envelope_method envelope_averaged\n");
+    for (size_t i = 0; i < n && !rc; i++) {
+        double t = th[i], tau = p->omega * t + r->g0;
+        double xg = r->a0 * sin(tau);
+        double ef = p->eps * force(p, xg, r->a0 * p->omega * cos(tau));
+        r->small = fmax(r->small, fabs(ef) / (p->omega * p->omega * r->a0));
+        double em = r->a0 + r->da * t;                                   /* (51): A(0) + A' theta */
+        double xm = em * sin((p->omega + r->dg) * t + r->g0);
+        double ea, ga;
+        averaged(p, r->a0, r->g0, t, &ea, &ga);
+        double xa = ea * sin(p->omega * t + ga);
+        r->err_generating = fmax(r->err_generating, fabs(xg - xn[i]));
+        r->err_method = fmax(r->err_method, fabs(xm - xn[i]));
+        if (t <= period)
+            r->err_method_first = fmax(r->err_method_first, fabs(xm - xn[i]));
+        r->err_averaged = fmax(r->err_averaged, fabs(xa - xn[i]));
+        if (b && !json)
+            sv_buf_printf(b, "%.10g\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\n", t, xn[i], xg, xm, xa, em, ea);
+    }
+    free(th);
+    free(xn);
+    if (rc)
+        return rc;
+    if (b && json) {
+        sv_buf_printf(b, "{\n  \"problem\": {\"omega\": %.10g, \"eps\": %.10g, \"mu\": %.10g, \"beta\": %.10g, "
+                         "\"x0\": %.10g, \"v0\": %.10g},\n",
+                      p->omega, p->eps, p->mu, p->beta, p->x0, p->v0);
+        sv_buf_printf(b, "  \"end\": %.10g,\n  \"a0\": %.10g,\n  \"gamma0\": %.10g,\n", end, r->a0, r->g0);
+        sv_buf_printf(b, "  \"small_parameter\": %.6g,\n", r->small);
+        sv_buf_printf(b, "  \"rates\": {\"da\": %.10g, \"dgamma\": %.10g, \"da_closed\": %.10g, \"dgamma_closed\": %.10g},\n",
+                      r->da, r->dg, r->da_exact, r->dg_exact);
+        sv_buf_puts(b, "  \"windows\": [");
+        for (size_t k = 0; k < r->nwin; k++)
+            sv_buf_printf(b, "%s{\"periods\": %.4g, \"da\": %.6g, \"dgamma\": %.6g}", k ? ", " : "",
+                          r->win[k], r->win_da[k], r->win_dg[k]);
+        sv_buf_printf(b, "],\n  \"max_error\": {\"generating\": %.6g, \"method\": %.6g, \"method_first_period\": %.6g, "
+                         "\"averaged\": %.6g}\n}\n",
+                      r->err_generating, r->err_method, r->err_method_first, r->err_averaged);
+    }
+    return 0;
+}
