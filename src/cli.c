@@ -48,6 +48,8 @@ typedef struct {
     const char *out;
     const char *format;
     int ascii;
+    int explain;
+    long exercise;
     int linear;
     const char *ledger;
     const char *vary[2];
@@ -249,11 +251,23 @@ static const char help_compare[] =
     "          modes.\n";
 
 static const char help_trace[] =
-    "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex] [-o FILE]\n"
+    "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex]\n"
+    "         [--explain [--ascii]] [--exercise N] [-o FILE]\n"
     "\n"
     "Walks through Butenin's method for one case, step by step: each step headed\n"
     "by its equation numbers, with its intermediate values and a one-line check.\n"
-    "  --form paper|improved  which closed form (see solve --help; default paper)\n";
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n"
+    "  --explain     for teaching: each step prints its formula before its\n"
+    "                numbers, in the paper's symbols (Unicode; --ascii for plain\n"
+    "                ASCII); defines Butenin's velocity form where it is used;\n"
+    "                adds the small parameter of the case (|f|, |g| against the\n"
+    "                linear terms) and the averaging window (cycles of each mode\n"
+    "                during the slew); every check names its threshold.\n"
+    "  --exercise N  exercise N (1-5) for the case: the question, the answer\n"
+    "                computed by slewvop and checks of it by another route:\n"
+    "                1 omega_p, omega_v by (41)-(42); 2 alpha_v by (43) printed\n"
+    "                and corrected; 3 A15, A25 by Cramer's rule; 4 cycles of each\n"
+    "                mode during the slew; 5 the slew duration of resonance.\n";
 
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
@@ -357,6 +371,16 @@ static int set_stepper(opts *o, const char *val)
 static int set_out(opts *o, const char *val) { o->out = val; return 0; }
 static int set_format(opts *o, const char *val) { o->format = val; return 0; }
 static int set_ascii(opts *o, const char *val) { (void)val; o->ascii = 1; return 0; }
+static int set_explain(opts *o, const char *val) { (void)val; o->explain = 1; return 0; }
+
+static int set_exercise(opts *o, const char *val)
+{
+    long n;
+    if (parse_long(val, &n) || n < 1 || n > SV_EXERCISES)
+        return usage(o, "--exercise: '%s' is not an exercise number from 1 to %d", val, SV_EXERCISES);
+    o->exercise = n;
+    return 0;
+}
 static int set_linear(opts *o, const char *val) { (void)val; o->linear = 1; return 0; }
 static int set_stats(opts *o, const char *val) { (void)val; o->stats = 1; return 0; }
 static int set_ledger(opts *o, const char *val) { o->ledger = val; return 0; }
@@ -448,6 +472,8 @@ static const option options[] = {
     {"-o", 1, set_out},
     {"--format", 1, set_format},
     {"--ascii", 0, set_ascii},
+    {"--explain", 0, set_explain},
+    {"--exercise", 1, set_exercise},
     {"--linear", 0, set_linear},
     {"--stats", 0, set_stats},
     {"--ledger", 1, set_ledger},
@@ -808,7 +834,8 @@ static int cmd_trace(opts *o)
     sv_buf b;
     sv_buf_init(&b);
     sv_error e;
-    if (sv_trace(&b, &s, strcmp(o->format, "tex") == 0, &e)) {
+    sv_trace_opts to = {strcmp(o->format, "tex") == 0, o->explain, o->ascii};
+    if (o->exercise ? sv_trace_exercise(&b, &s, (int)o->exercise, &to, &e) : sv_trace_ex(&b, &s, &to, &e)) {
         sv_buf_free(&b);
         return report(o->pos[0], &e);
     }
@@ -912,7 +939,7 @@ static const command commands[] = {
      "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
     {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover",
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
-    {"trace", cmd_trace, 1, "--radians --format -o --start --model --form",
+    {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
     {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},

@@ -14,4 +14,23 @@
 
 int sv_trace(sv_buf *b, const sv_solution *s, int tex, sv_error *err);
 
+/* explain = 1 (--explain): each step prints its formula before its numbers,
+ * the velocity form is defined where it is used, the small parameter of the
+ * case and the averaging window are measured, and every check names the
+ * threshold it is judged by.  The text trace then uses the paper's symbols
+ * in Unicode, or ASCII with ascii = 1.  explain = 0 is the plain trace. */
+typedef struct {
+    int tex, explain, ascii;
+} sv_trace_opts;
+
+int sv_trace_ex(sv_buf *b, const sv_solution *s, const sv_trace_opts *o, sv_error *err);
+
+/* Exercise n (1..SV_EXERCISES) for the case: the question, the answer
+ * computed here, and checks of the answer by an independent route:
+ *   1 omega_p, omega_v by (41)-(42)     2 alpha_v by (43) printed and corrected
+ *   3 A15, A25 by Cramer's rule (44)-(45)  4 cycles of each mode during the slew
+ *   5 the slew duration at which omega_9 meets omega_v. */
+#define SV_EXERCISES 5
+int sv_trace_exercise(sv_buf *b, const sv_solution *s, int n, const sv_trace_opts *o, sv_error *err);
+
 #endif

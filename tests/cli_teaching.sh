@@ -1,0 +1,58 @@
+#!/bin/bash
+# cli_teaching.sh SLEWVOP -- the teaching commands: warmup, trace --explain, trace --exercise.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
+PY=$(command -v python3 || echo /usr/bin/python3)
+"$S" warmup --help > "$T/h"; rc=$?
+[ $rc = 0 ] && grep -q '^usage: slewvop warmup' "$T/h" && ok "warmup --help" "issue 13" || bad "warmup --help" "issue 13" "rc=$rc"
+"$S" warmup > "$T/a.tsv"; "$S" warmup > "$T/b.tsv"
+n=$(grep -vc '^#' "$T/a.tsv")
+head -1 "$T/a.tsv" | grep -q '^# theta x_numerical x_generating x_method x_averaged envelope_method envelope_averaged$' && [ "$n" = 801 ] \
+    && ok "warmup tsv: header and 801 rows" "issue 13" || bad "warmup tsv" "issue 13" "$n rows, $(head -1 "$T/a.tsv")"
+cmp -s "$T/a.tsv" "$T/b.tsv" && ok "warmup: same input, same bytes" "determinism" || bad "warmup determinism" "determinism" "differ"
+"$S" warmup --format json --points 201 > "$T/w.json"
+if "$PY" - "$T/w.json" <<'PYEOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["rates"]
+assert abs(r["da"] - r["da_closed"]) < 1e-12 and abs(r["dgamma"] - r["dgamma_closed"]) < 1e-12, r
+assert [w["periods"] for w in d["windows"]] == [0.04, 0.25, 0.5, 1]
+m = d["max_error"]
+assert m["averaged"] < m["method"] < m["generating"], m
+PYEOF
+then ok "warmup json: rates = closed form; averaging beats the (51)-form, which beats the generating solution" "issue 13"
+else bad "warmup json" "issue 13" "python check failed"; fi
+expect_error "warmup --format paper" "warmup: --format" warmup --format paper
+expect_error "warmup --to -1" "warmup: --to: '-1' is not a number" warmup --to -1
+expect_error "warmup with a case file" "warmup: unexpected argument" warmup cases/case1.ini
+"$S" warmup --to 1 --points 2 | tail -1 | grep -q '^1	' && ok "warmup --to 1 ends at theta = 1" "issue 13" || bad "warmup --to" "issue 13" "$("$S" warmup --to 1 --points 2 | tail -1)"
+# trace --explain: every step shows its formula before its first number, every check its threshold
+"$S" trace cases/case1.ini --explain > "$T/e.txt" 2>/dev/null
+if awk '/^Step /{ if (s && !f) bad=1; s=1; f=0; v=0; next }
+        /^  formula: /{ if (v) bad=1; f=1; next }
+        /^  [^ ].* = -?[0-9.]+(e[-+][0-9]+)?$/ || /^  i=/{ v=1 }
+        END { if (s && !f) bad=1; exit bad }' "$T/e.txt"; then
+    ok "trace --explain: each of $(grep -c '^Step ' "$T/e.txt") steps prints its formula before its numbers" "issue 13"
+else bad "trace --explain formulas" "issue 13" "a step without a formula, or a number before it"; fi
+n=$(grep -c '^  check: ' "$T/e.txt"); m=$(grep -cE '^  check: .*\(.* if < [0-9.e+-]+: (yes|no)\)$' "$T/e.txt")
+[ "$n" -ge 14 ] && [ "$n" = "$m" ] && ok "trace --explain: all $n checks carry a threshold" "issue 13" || bad "explain thresholds" "issue 13" "$m of $n"
+grep -q 'velocity form (Butenin): the velocities' "$T/e.txt" && grep -q 'ψ₀' "$T/e.txt" && grep -q 'the small parameter' "$T/e.txt" \
+    && ok "trace --explain: defines the velocity form, Unicode symbols, the small parameter" "issue 13" || bad "explain content" "issue 13" "missing"
+"$S" trace cases/case1.ini --explain --ascii 2>/dev/null | LC_ALL=C grep -q -P '[^\x00-\x7F]' \
+    && bad "trace --explain --ascii" "issue 13" "non-ASCII bytes" || ok "trace --explain --ascii is plain ASCII" "issue 13"
+"$S" trace cases/case1.ini 2>/dev/null | grep -q 'formula:' && bad "plain trace" "issue 13" "has formulas" || ok "plain trace has no formulas (unchanged)" "issue 13"
+# exercises: the answers' checks
+for k in 1 3 4; do
+    out=$("$S" trace cases/case1.ini --exercise $k 2>/dev/null)
+    echo "$out" | grep -q '^Question: ' && ! echo "$out" | grep -q ': no)$' && [ "$(echo "$out" | grep -c ': yes)$')" -ge 1 ] \
+        && ok "trace --exercise $k: question, answer, checks pass" "issue 13" || bad "exercise $k" "issue 13" "$out"
+done
+out=$("$S" trace cases/case1.ini --exercise 2 2>/dev/null)
+echo "$out" | grep -q 'printed (43): .*: no)$' && echo "$out" | grep -q 'corrected (43): .*: yes)$' \
+    && ok "trace --exercise 2: the printed (43) is not a mode, the corrected one is (E11)" "issue 13" || bad "exercise 2" "issue 13" "$out"
+"$S" trace cases/case8.ini --exercise 5 2>/dev/null | grep -q 'of the case: .*(near resonance if < 0.05: yes)' \
+    && ok "trace --exercise 5: Case 8 is near resonance" "issue 13" || bad "exercise 5" "issue 13" "no"
+"$S" trace cases/case1.ini --exercise 5 2>/dev/null | grep -q 'of the case: .*(near resonance if < 0.05: no)' \
+    && ok "trace --exercise 5: Case 1 is not" "issue 13" || bad "exercise 5 case 1" "issue 13" "no"
+expect_error "trace --exercise 6" "trace: --exercise: '6' is not an exercise number from 1 to 5" trace cases/case1.ini --exercise 6
