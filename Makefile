@@ -78,11 +78,12 @@ TEXENV  := SOURCE_DATE_EPOCH=$(EPOCH) FORCE_SOURCE_DATE=1 TZ=UTC
 NORMPDF  = LC_ALL=C perl -pi -e 's/\(D:\d{14}/(D:19700101000000/g' $(1)
 
 FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $(R)/fig/validity.tex \
-          $(R)/fig/workprec.tex
+          $(R)/fig/workprec.tex $(R)/fig/warmup.tex
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/derivsummary.tex \
-          $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex
+          $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
+          $(foreach k,1 2 3 4 5,$(R)/tex/exercise$(k).tex)
 # the report's text: report.tex orders the sections of report/*.tex
 REPORTTEX := report.tex $(wildcard report/*.tex)
 
@@ -116,9 +117,12 @@ $(R)/tex/solve%.tex: cases/case%.ini $(SV)
 $(R)/tex/exact%.tex: cases/case%.ini $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) solve $< --format tex --radians exact -o $@ 2>/dev/null
+$(R)/tex/exercise%.tex: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) trace $< --exercise $* --format tex -o $@ 2>/dev/null
 $(R)/tex/trace%.tex: cases/case%.ini $(SV)
 	@mkdir -p $(dir $@)
-	$(SV) trace $< --format tex -o $@
+	$(SV) trace $< --explain --format tex -o $@
 $(R)/tex/check%.tex: $(R)/data/check%.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py check $< > $@.tmp && mv $@.tmp $@
@@ -186,6 +190,19 @@ $(R)/data/workprec.tsv: cases/case1.ini $(SV) scripts/workprec.py
 $(R)/fig/validity.tex: $(R)/data/sweep_rv.tsv $(R)/data/sweep_el.tsv $(R)/data/marks.tsv figures/validity.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "rv='$(R)/data/sweep_rv.tsv'; el='$(R)/data/sweep_el.tsv'; marks='$(R)/data/marks.tsv'; out='$@'" figures/validity.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/data/warmup.tsv: $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) warmup -o $@
+$(R)/data/warmup.json: $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) warmup --format json -o $@
+$(R)/tex/warmup.tex: $(R)/data/warmup.json scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py warmup $< > $@.tmp && mv $@.tmp $@
+$(R)/fig/warmup.tex: $(R)/data/warmup.tsv figures/warmup.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/warmup.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 $(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
 	@mkdir -p $(dir $@)
