@@ -6,9 +6,26 @@
  * -eps eps_l^2 eps3 2pi Dalpha/Dtheta^2, D26 has beta1; (32) has eps_l (not
  * eps_l^2) in k eps_l sin(alpha) alpha' psi~'; (33) reads
  * sin(alpha)(2psi~' + alpha' psi~' + psi~'^2); (43) has omega_p in the
- * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22". */
+ * denominator of alpha_v; (50) gamma'_v has no stray "+ alpha_v C22".
+ *
+ * --model derived (issue 11 section 3): the same method on the Lagrange
+ * equations of the stated model (stated.h), which differ from (12)-(15) in
+ * three terms only (derive/README.md; our own SymPy derivation agrees):
+ *   - the psi-u inertia coupling depends on alpha:
+ *       C12(alpha) = (eps eps_l/2){beta1 cos(alpha)/(1+eps) + eps_l eps4},
+ *       C21(alpha) = beta1 cos(alpha)/(1+eps) + eps_l eps4,
+ *     taken at the slew average of cos(alpha) (19) as C11 is (the deviation
+ *     (C12(alpha) - C12) u'' is dropped like (C11(alpha) - C11) psi~''),
+ *     at cos(alpha_f) after the slew (C12*, C21*);
+ *   - (12)'s u' term is -(eps eps_l/(1+eps)) beta1 sin(alpha) u'(1 + psi' +
+ *     alpha') (the paper: alpha'/2), so f has (1 + alpha' + psi~');
+ *   - (13) has no beta1 sin(alpha) alpha'(1 + psi')/(1+eps), so D24 =
+ *     -(3/2) beta1/(1+eps), D28 = D29 = 0 and g has no alpha' psi~' term.
+ * beta1, beta2 are the computed integrals of the mode (modes.h), as in the
+ * derived numerics, not the printed 0.7830, 0.5688. */
 #include "butenin.h"
 #include "improved.h"
+#include "modes.h"
 #include "slew.h"
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -18,7 +35,7 @@
 
 /* ---------- (17) and the C matrices (22), (27), (35)-(37) ---------- */
 
-static void coefficients(const sv_case *c, const sv_consts *K, int after, sv_linear *L)
+static void coefficients(const sv_case *c, const sv_consts *K, int after, int derived, sv_linear *L)
 {
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4;
     const double b1 = K->beta1, b2 = K->beta2, dJ = c->J02 - c->J01;
@@ -32,8 +49,13 @@ static void coefficients(const sv_case *c, const sv_consts *K, int after, sv_lin
     sv_slew_phase_means(c, after, L->psi0, &A, &B);
     /* (22) / (35) */
     L->C11 = c->J03 + e * e3 * el * el + k * (1 + el * av.c);
-    L->C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
-    L->C21 = b1 / (1 + e) + el * (b2 - k * b1);
+    if (derived) {
+        L->C21 = b1 * av.c / (1 + e) + el * e4;
+        L->C12 = e * el / 2 * L->C21;
+    } else {
+        L->C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
+        L->C21 = b1 / (1 + e) + el * (b2 - k * b1);
+    }
     L->C22 = 0.5 * el * (1 - k * b1 * b1);
     /* (27) / (36)-(37) */
     L->C13 = 3 * ((dJ + k) * cos(2 * L->psi0) + k * el * A + e * el * el * e3 * B);
@@ -94,7 +116,7 @@ double sv_forced_amplitudes(const sv_linear *L, sv_forcing *f)
 
 /* ---------- (30)-(31) ---------- */
 
-static void forcing_table(const sv_case *c, const sv_consts *K, double psi0, sv_forcing f[SV_NFORCE])
+static void forcing_table(const sv_case *c, const sv_consts *K, double psi0, int derived, sv_forcing f[SV_NFORCE])
 {
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
     const double w = c->dalpha / c->dtheta, Om = 2 * M_PI / c->dtheta, a0 = c->alpha0;
@@ -110,6 +132,10 @@ static void forcing_table(const sv_case *c, const sv_consts *K, double psi0, sv_
         {8, Om + w,  a0,                -0.5 * k * el * w * (1 + w + pd), 0.5 * kb * w,           0, 0, 0},
         {9, Om - w,  -a0,               0.5 * k * el * w * (1 + w - pd),  -0.5 * kb * w,          0, 0, 0},
     };
+    if (derived) { /* no beta1 sin(alpha) alpha' in (13) */
+        t[1].D2 = -1.5 * kb;
+        t[5].D2 = t[6].D2 = 0.0;
+    }
     memcpy(f, t, sizeof t);
 }
 
@@ -221,9 +247,11 @@ int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], con
 
 /* ---------- f, g (32)-(33) ---------- */
 
-static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, double a, double da, double dda,
+static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, int derived, double a, double da, double dda,
                     const lin_state *x, double *f, double *g)
 {
+    const double du_a = derived ? da : da / 2; /* alpha' in the u' term of (12) */
+    const double dp_a = derived ? 0.0 : da;    /* alpha' psi~' in (13) */
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
     const double dJ = c->J02 - c->J01, kb = b1 / (1 + e);
     const double s = sin(a), co = cos(a);
@@ -237,11 +265,11 @@ static void fg_eval(const sv_case *c, const sv_consts *K, double psi0, double a,
     *f = 3 * V * p * u + 3 * S0 * p * p + 3 * U * p * p * u + 2 * W * p * p * p
        + k * el * s * da * dp
        + k * el * b1 * ((1 + da / 2) * co * da + 0.5 * s * dda + s * ddp) * u
-       + k * el * b1 * (1 + da / 2 + dp) * s * du
+       + k * el * b1 * (1 + du_a + dp) * s * du
        + k * el * b1 * co * da * dp * u;
     /* (33) */
     double S2 = kb * s1 + el * e4 * sA, W2 = kb * c1 + el * e4 * cA;
-    *g = 3 * S2 * p * p + 2 * W2 * p * p * p - kb * s * (2 * dp + da * dp + dp * dp);
+    *g = 3 * S2 * p * p + 2 * W2 * p * p * p - kb * s * (2 * dp + dp_a * dp + dp * dp);
 }
 
 void sv_fg_at(const sv_solution *s, double th, const double x[5], double *f, double *g)
@@ -249,7 +277,7 @@ void sv_fg_at(const sv_solution *s, double th, const double x[5], double *f, dou
     lin_state st = {x[0], x[1], x[2], x[3], x[4], 0};
     sv_slew_state sl;
     sv_slew_eval(&s->c, th, &sl);
-    fg_eval(&s->c, &s->k, s->d.lin.psi0, sv_slew_alpha_linear(&s->c, th), sl.da, sl.dda, &st, f, g);
+    fg_eval(&s->c, &s->k, s->d.lin.psi0, s->opts.model == SV_EOM_DERIVED, sv_slew_alpha_linear(&s->c, th), sl.da, sl.dda, &st, f, g);
 }
 
 void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
@@ -261,7 +289,7 @@ void sv_fg_during(const sv_solution *s, double th, double *f, double *g)
     sv_slew_state st;
     sv_slew_eval(&s->c, th, &st);
     /* alpha linearised as in (29); alpha', alpha'' from (28) */
-    fg_eval(&s->c, &s->k, d->lin.psi0, sv_slew_alpha_linear(&s->c, th), st.da, st.dda, &x, f, g);
+    fg_eval(&s->c, &s->k, d->lin.psi0, s->opts.model == SV_EOM_DERIVED, sv_slew_alpha_linear(&s->c, th), st.da, st.dda, &x, f, g);
 }
 
 /* ---------- (49): averages over the slew by GSL quadrature ---------- */
@@ -411,7 +439,7 @@ int sv_after_from_state(const sv_solution *s, const double st[4], int with_rates
 {
     const sv_case *c = &s->c;
     memset(A, 0, sizeof *A);
-    coefficients(c, &s->k, 1, &A->lin);
+    coefficients(c, &s->k, 1, s->opts.model == SV_EOM_DERIVED, &A->lin);
     if (sv_linear_modes(&A->lin, err))
         return -1;
     const sv_linear *L = &A->lin;
@@ -498,20 +526,36 @@ void sv_handover_state(const sv_solution *s, double st[4])
 
 /* ---------- the whole solution ---------- */
 
+int sv_solve_consts(const sv_case *c, sv_eom_kind model, sv_consts *k, sv_error *err)
+{
+    sv_consts_init(c, k);
+    if (model != SV_EOM_DERIVED)
+        return 0;
+    sv_modes m;
+    if (sv_modes_init(&m, 1, err))
+        return -1;
+    k->beta1 = m.beta1[0];
+    k->beta2 = m.beta2[0];
+    k->eps4 = k->beta2 - c->eps * k->beta1 / (2.0 * (1.0 + c->eps));
+    return 0;
+}
+
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err)
 {
     memset(s, 0, sizeof *s);
-    if (o && o->model != SV_EOM_PAPER)
-        return sv_fail(err, NULL, 0, "--model", "no closed form for this model yet");
+    if (o && o->model != SV_EOM_PAPER && o->model != SV_EOM_DERIVED)
+        return sv_fail(err, NULL, 0, "--model", "the closed form is built on the first-order model: paper or derived");
     s->c = *c;
     if (o)
         s->opts = *o;
-    sv_consts_init(c, &s->k);
+    const int derived = s->opts.model == SV_EOM_DERIVED;
+    if (sv_solve_consts(c, s->opts.model, &s->k, err))
+        return -1;
     sv_during *d = &s->d;
-    coefficients(c, &s->k, 0, &d->lin);                 /* (17)-(19), (22), (27) */
+    coefficients(c, &s->k, 0, derived, &d->lin);        /* (17)-(19), (22), (27) */
     if (sv_linear_modes(&d->lin, err))                  /* (41)-(43) */
         return -1;
-    forcing_table(c, &s->k, d->lin.psi0, d->f);         /* (30)-(31) */
+    forcing_table(c, &s->k, d->lin.psi0, derived, d->f); /* (30)-(31) */
     for (int i = 0; i < SV_NFORCE; i++) {
         double rel = sv_forced_amplitudes(&d->lin, &d->f[i]);   /* (44)-(45) */
         const sv_forcing *f = &d->f[i];

@@ -91,6 +91,9 @@ typedef struct {
 } sv_solution;
 
 int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error *err);
+/* The constants of Section 3 the closed form of `model` uses: the printed
+   beta1, beta2 for paper, the computed mode integrals (modes.h) for derived. */
+int sv_solve_consts(const sv_case *c, sv_eom_kind model, sv_consts *k, sv_error *err);
 /* Returns 0 if every coefficient of s is finite, else -1 with err naming the
    phase; sv_solve ends with it, so a solved s is always finite. */
 int sv_solution_check_finite(const sv_solution *s, sv_error *err);
