@@ -41,6 +41,7 @@ typedef struct {
     /* set by the caller (compare --handover, handover.h), printed in JSON:
        the state error of the hand-over at Dtheta, closed form minus numerics */
     int has_handover, handover_exact;
+    sv_eom_kind model;           /* the numerics' equations (o->model) */
     double handover[4];          /* psi, psi', u, u' */
 } sv_comparison;
 

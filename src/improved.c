@@ -1,6 +1,6 @@
 /* improved.c -- the improved closed form (see improved.h). */
 #include "improved.h"
-#include "eom.h"
+#include "exact.h"
 #include "slew.h"
 #include <gsl/gsl_math.h>
 #include <string.h>
@@ -18,12 +18,13 @@ void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
         r2 += s->d.f[i].D2 * sn;
     }
     double ddp = (L->C22 * r1 - L->C12 * r2) / L->detM, ddu = (L->C11 * r2 - L->C21 * r1) / L->detM;
-    sv_model m;
-    sv_model_init(&m, &s->c);
+    sv_exact m;
+    sv_error e;
+    sv_exact_init(&m, s, &e); /* cannot fail: sv_solve set up the same model */
     sv_slew_state sl;
     sv_slew_eval(&s->c, th, &sl);
     double M[2][2], R[2];
-    sv_eom_slew_parts(&m, sl.a, sl.da, sl.dda, y, M, R);
+    sv_exact_parts(&m, sl.a, sl.da, sl.dda, y, M, R);
     *f = -(M[0][0] * ddp + M[0][1] * ddu + R[0]);
     *g = -(M[1][0] * ddp + M[1][1] * ddu + R[1]);
 }

@@ -52,6 +52,8 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
     if (f == SV_CMP_JSON) {
         sv_buf_printf(b, "{\"case\": ");
         sv_buf_printf(b, "\"%s\", \"end\": %.17g, \"points\": %ld, ", casefile, end, points);
+        if (cmp->model != SV_EOM_PAPER) /* the default output stays as it was */
+            sv_buf_printf(b, "\"model\": \"%s\", ", sv_eom_kind_name(cmp->model));
         jstats(b, "psi", &cmp->psi, 1);
         jstats(b, "u", &cmp->u, 1);
         sv_buf_puts(b, "\"linear\": {");

@@ -1,13 +1,19 @@
 /* selfcheck.c -- independent checks of the analytic side (see selfcheck.h). */
 #include "selfcheck.h"
-#include "eom.h"
+#include "exact.h"
 #include <gsl/gsl_math.h>
+
+/* A residual no check can pass, for the (never seen) failure to set up the
+   derived model's mode integrals. */
+#define SETUP_FAILED 1e300
 
 double sv_forcing_residual(const sv_solution *s, int eq)
 {
     const sv_case *c = &s->c;
-    sv_model m;
-    sv_model_init(&m, c);
+    sv_exact m;
+    sv_error e;
+    if (sv_exact_init(&m, s, &e))
+        return SETUP_FAILED;
     const double w = c->dalpha / c->dtheta, Om = 2 * M_PI / c->dtheta;
     double worst = 0;
     for (int j = 0; j <= 200; j++) {
@@ -16,7 +22,7 @@ double sv_forcing_residual(const sv_solution *s, int eq)
         sv_slew_eval(c, th, &st);
         double a = sv_slew_alpha_linear(c, th);
         double y[4] = {s->d.lin.psi0, 0, 0, 0}, M[2][2], R[2];
-        sv_eom_slew_parts(&m, a, st.da, st.dda, y, M, R);
+        sv_exact_parts(&m, a, st.da, st.dda, y, M, R);
         double sum = 0;
         for (int i = 0; i < SV_NFORCE; i++)
             sum += (eq ? s->d.f[i].D2 : s->d.f[i].D1) * sin(s->d.f[i].omega * th + s->d.f[i].gamma);
@@ -31,8 +37,10 @@ double sv_forcing_residual(const sv_solution *s, int eq)
 double sv_stiffness_check(const sv_solution *s)
 {
     const sv_case *c = &s->c;
-    sv_model m;
-    sv_model_init(&m, c);
+    sv_exact m;
+    sv_error e;
+    if (sv_exact_init(&m, s, &e))
+        return SETUP_FAILED;
     const int N = 2000;
     double J[2][2] = {{0, 0}, {0, 0}};
     for (int j = 0; j < N; j++) {
@@ -42,8 +50,8 @@ double sv_stiffness_check(const sv_solution *s)
             yp[2 * col] += h;
             ym[2 * col] -= h;
             double M[2][2], Rp[2], Rm[2];
-            sv_eom_slew_parts(&m, a, 0, 0, yp, M, Rp);
-            sv_eom_slew_parts(&m, a, 0, 0, ym, M, Rm);
+            sv_exact_parts(&m, a, 0, 0, yp, M, Rp);
+            sv_exact_parts(&m, a, 0, 0, ym, M, Rm);
             for (int row = 0; row < 2; row++)
                 J[row][col] += (Rp[row] - Rm[row]) / (2 * h) / N;
         }
@@ -56,14 +64,72 @@ double sv_stiffness_check(const sv_solution *s)
     return worst;
 }
 
+double sv_mass_check(const sv_solution *s)
+{
+    const sv_case *c = &s->c;
+    sv_exact m;
+    sv_error e;
+    if (sv_exact_init(&m, s, &e))
+        return SETUP_FAILED;
+    const int N = 2000;
+    double A[2][2] = {{0, 0}, {0, 0}};
+    for (int j = 0; j < N; j++) {
+        double a = fabs(c->dalpha) > 1e-12 ? c->alpha0 + c->dalpha * (j + 0.5) / N : c->alpha0;
+        double y[4] = {s->d.lin.psi0, 0, 0, 0}, M[2][2], R[2];
+        sv_exact_parts(&m, a, 0, 0, y, M, R);
+        for (int i = 0; i < 2; i++)
+            for (int k = 0; k < 2; k++)
+                A[i][k] += M[i][k] / N;
+    }
+    const sv_linear *L = &s->d.lin;
+    double C[2][2] = {{L->C11, L->C12}, {L->C21, L->C22}}, worst = 0;
+    for (int i = 0; i < 2; i++)
+        for (int k = 0; k < 2; k++)
+            worst = fmax(worst, fabs(A[i][k] - C[i][k]) / fabs(C[i][k]));
+    return worst;
+}
+
+/* The static equilibrium of the derived model after the slew, by Newton's
+   method with a central-difference Jacobian of R at rest (alpha = alpha_f). */
+static int stated_equilibrium(const sv_exact *m, double af, double *psi, double *u, sv_error *err)
+{
+    for (int it = 0; it < 50; it++) {
+        double y[4] = {*psi, 0, *u, 0}, M[2][2], R[2], J[2][2];
+        sv_exact_parts(m, af, 0, 0, y, M, R);
+        if (fabs(R[0]) + fabs(R[1]) < 1e-14)
+            return 0;
+        for (int col = 0; col < 2; col++) {
+            double yp[4] = {*psi, 0, *u, 0}, ym[4] = {*psi, 0, *u, 0}, Rp[2], Rm[2], h = 1e-7;
+            yp[2 * col] += h;
+            ym[2 * col] -= h;
+            sv_exact_parts(m, af, 0, 0, yp, M, Rp);
+            sv_exact_parts(m, af, 0, 0, ym, M, Rm);
+            J[0][col] = (Rp[0] - Rm[0]) / (2 * h);
+            J[1][col] = (Rp[1] - Rm[1]) / (2 * h);
+        }
+        double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+        if (!(fabs(det) > 0))
+            break;
+        *psi -= (R[0] * J[1][1] - R[1] * J[0][1]) / det;
+        *u -= (J[0][0] * R[1] - J[1][0] * R[0]) / det;
+    }
+    return sv_fail(err, NULL, 0, NULL, "no static equilibrium of the derived model found near psi = %.6g", *psi);
+}
+
 int sv_equilibrium_check(const sv_solution *s, double *diff, sv_error *err)
 {
     const sv_after *a = &s->a;
-    sv_model m;
-    sv_model_init(&m, &s->c);
-    double pe, ue;
-    if (sv_eom_equilibrium(&m, a->lin.psi0, 0, &pe, &ue, err))
-        return -1;
+    double pe = a->lin.psi0, ue = 0;
+    if (s->opts.model == SV_EOM_DERIVED) {
+        sv_exact m;
+        if (sv_exact_init(&m, s, err) || stated_equilibrium(&m, sv_alpha_f(&s->c), &pe, &ue, err))
+            return -1;
+    } else {
+        sv_model m;
+        sv_model_init(&m, &s->c);
+        if (sv_eom_equilibrium(&m, a->lin.psi0, 0, &pe, &ue, err))
+            return -1;
+    }
     *diff = fmax(fabs(pe - a->lin.psi0 - a->A13), fabs(ue - a->A23));
     return 0;
 }

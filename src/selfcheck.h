@@ -14,6 +14,11 @@
  *   respect to (psi, u) at rest at (psi0, 0), by central differences,
  *   averaged over alpha uniform on the slew (midpoint rule, 2000 points);
  *   returns the largest relative difference from C13, C14, C23, C24.
+ * sv_mass_check  (22): the mass matrix of the exact equations at rest at
+ *   (psi0, 0), averaged over alpha uniform on the slew (midpoint rule, 2000
+ *   points); the largest relative difference from C11, C12, C21, C22.
+ * Each check holds the closed form against the equations of its own model
+ * (exact.h): (12)-(13) for --model paper, the stated model for derived.
  * sv_equilibrium_check  (53): the exact static equilibrium of (14)-(15)
  *   (GSL root finder from (psi0*, 0)) minus (psi0* + A13*, A23*), the larger
  *   component in *diff; returns 0 or -1 with err. */
@@ -24,6 +29,7 @@
 
 double sv_forcing_residual(const sv_solution *s, int eq);
 double sv_stiffness_check(const sv_solution *s);
+double sv_mass_check(const sv_solution *s);
 int sv_equilibrium_check(const sv_solution *s, double *diff, sv_error *err);
 
 #endif
