@@ -85,8 +85,18 @@ static const char *ledger_lookup(const sv_ledger *L, const char *tag, const char
 static void add_row(sv_check_result *o, const sv_ledger *L, const char *tag, const char *name,
                     const sv_pnum *pn, double computed, int line)
 {
-    if (o->n >= SV_CHECK_MAXROWS)
+    if (o->oom)
         return;
+    if (o->n >= o->cap) {
+        int cap = o->cap ? 2 * o->cap : 128;
+        sv_check_row *nr = realloc(o->row, (size_t)cap * sizeof *nr);
+        if (!nr) {
+            o->oom = 1;
+            return;
+        }
+        o->row = nr;
+        o->cap = cap;
+    }
     sv_check_row *r = &o->row[o->n++];
     snprintf(r->name, sizeof r->name, "%s", name);
     r->printed = pn->v;
@@ -97,6 +107,8 @@ static void add_row(sv_check_result *o, const sv_ledger *L, const char *tag, con
     r->computed = computed;
     double unit = pow(10.0, -pn->decimals);
     r->units = (computed - pn->v) / unit;
+    if (!gsl_finite(r->units))
+        r->units = NAN; /* beyond any count of units: never a match; printed as '-' */
     if (pn->present && fabs(r->units) <= 0.5 + 1e-9) {
         strcpy(r->verdict, "match");
         o->nmatch++;
@@ -161,8 +173,10 @@ int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, cons
         const sv_phdr *h = &p->hdr[i];
         const char *k = h->key;
         const sv_case_key *ck = sv_case_key_find(k);
-        if (!ck)
+        if (!ck) {
+            sv_check_result_free(o);
             return sv_fail(err, NULL, h->line, k, "unknown header key");
+        }
         double v = ck->unit == SV_UNIT_ANGLE && h->is_deg ? sv_case_key_get_deg(c, ck) : sv_case_key_get(c, ck);
         char nm[48];
         snprintf(nm, sizeof nm, "header.%s", k);
@@ -235,5 +249,15 @@ int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, cons
                 add_row(o, L, tag, nm, &none, ct[k].coef, e->line);
             }
         }
+    if (o->oom) {
+        sv_check_result_free(o);
+        return sv_fail(err, NULL, 0, NULL, "out of memory for the check table");
+    }
     return 0;
+}
+
+void sv_check_result_free(sv_check_result *r)
+{
+    free(r->row);
+    memset(r, 0, sizeof *r);
 }

@@ -42,18 +42,21 @@ typedef struct {
     int line;
 } sv_check_row;
 
-#define SV_CHECK_MAXROWS 128
-
+/* Every number of the printed file gets a row (no fixed limit). */
 typedef struct {
-    int n;
-    sv_check_row row[SV_CHECK_MAXROWS];
+    int n, cap;
+    sv_check_row *row; /* n rows, malloc'ed: sv_check_result_free */
     int nmatch, nexplained, nunexplained;
+    int oom;
 } sv_check_result;
 
 int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err);
 
-/* tag: "caseN", the prefix for ledger patterns. */
+/* tag: "caseN", the prefix for ledger patterns.  out is filled afresh
+   (whatever it held is not freed: free it first when reusing it); on
+   error it holds nothing to free. */
 int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, const char *tag,
              sv_check_result *out, sv_error *err);
+void sv_check_result_free(sv_check_result *r);
 
 #endif

@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "butenin.h"
 #include "caseini.h"
+#include "casekeys.h"
 #include "checker.h"
 #include "compare.h"
 #include "handover.h"
@@ -312,15 +313,10 @@ static int parse_long(const char *s, long *v)
     return 0;
 }
 
+/* A number in the syntax of case files (casekeys.h): 0 or -1. */
 static int parse_double(const char *s, double *v)
 {
-    char *end;
-    errno = 0;
-    double x = strtod(s, &end);
-    if (end == s || *end || errno || !gsl_finite(x))
-        return -1;
-    *v = x;
-    return 0;
+    return sv_number_parse(s, v) == SV_NUM_OK ? 0 : -1;
 }
 
 /* A setter checks val and stores it; 0, or 1 after printing the error. */
@@ -765,7 +761,7 @@ static int cmd_check(opts *o)
         return 1;
     if (sv_ledger_read(ledger, &L, &e))
         return report(NULL, &e);
-    static sv_check_result res;
+    sv_check_result res;
     if (sv_check(&s, &p, &L, tag, &res, &e))
         return report(o->pos[1], &e);
     sv_buf b;
@@ -774,6 +770,7 @@ static int cmd_check(opts *o)
     int rc = finish(o, &b);
     if (rc == 0 && res.nunexplained)
         rc = 1;
+    sv_check_result_free(&res);
     return rc;
 }
 

@@ -9,12 +9,36 @@
 
 #define MAXTEXT 8192
 
+#define MAXSEG 256
+
+/* Where each line of a (continued) expression starts in its joined text. */
+typedef struct {
+    int n;
+    size_t off[MAXSEG];
+    int line[MAXSEG];
+} segments;
+
 typedef struct {
     const char *name;
     const char *s; /* current position in the expression text */
-    int line;
+    int line;      /* the line of the text when seg is NULL */
     sv_error *err;
+    const char *base;    /* start of the joined text */
+    const segments *seg; /* its lines, or NULL */
 } lexer;
+
+/* The file line of the current position (a continued expression spans
+   several). */
+static int lex_line(const lexer *L)
+{
+    if (!L->seg)
+        return L->line;
+    size_t at = (size_t)(L->s - L->base);
+    int ln = L->line;
+    for (int i = 0; i < L->seg->n && L->seg->off[i] <= at; i++)
+        ln = L->seg->line[i];
+    return ln;
+}
 
 static void skip_ws(lexer *L)
 {
@@ -57,16 +81,28 @@ static int number(lexer *L, sv_pnum *n)
     skip_ws(L);
     const char *p = L->s;
     if (!((*p >= '0' && *p <= '9') || *p == '.'))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected a number at '%.20s'", p);
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected a number at '%.20s'", p);
     char *end;
     errno = 0;
     double v = strtod(p, &end);
     if (errno)
-        return sv_fail(L->err, L->name, L->line, NULL, "number out of range at '%.20s'", p);
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "number out of range at '%.20s'", p);
     const char *dot = memchr(p, '.', (size_t)(end - p));
-    for (const char *q = p; q < end; q++)
+    int sig = 0, lead = 1;
+    for (const char *q = p; q < end; q++) {
         if (*q == 'e' || *q == 'E' || *q == 'x' || *q == 'X' || *q == 'n' || *q == 'i')
-            return sv_fail(L->err, L->name, L->line, NULL, "write plain decimals, not '%.*s'", (int)(end - p), p);
+            return sv_fail(L->err, L->name, lex_line(L), NULL, "write plain decimals, not '%.*s'", (int)(end - p), p);
+        if (*q >= '1' && *q <= '9')
+            lead = 0;
+        if (*q >= '0' && *q <= '9' && !lead)
+            sig++;
+    }
+    /* a double holds 15-17 significant digits: more cannot be checked
+       digit by digit, and 10^-decimals must stay a normal double */
+    if (sig > SV_PR_MAXDIGITS || (dot && end - dot - 1 > SV_PR_MAXDIGITS))
+        return sv_fail(L->err, L->name, lex_line(L), NULL,
+                       "'%.20s%s': more than %d significant digits or decimals (a double cannot hold them)", p,
+                       end - p > 20 ? "..." : "", SV_PR_MAXDIGITS);
     n->v = v;
     n->decimals = dot ? (int)(end - dot - 1) : 0;
     n->present = 1;
@@ -88,11 +124,11 @@ static int signed_number(lexer *L, sv_pnum *n)
 static int sin_part(lexer *L, sv_pterm *t)
 {
     if (!take(L, "("))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected '(' after sin");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected '(' after sin");
     if (number(L, &t->freq))
         return -1;
     if (!take_theta(L))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected θ after the frequency");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected θ after the frequency");
     int sg = take_sign(L);
     if (sg) {
         if (number(L, &t->phase))
@@ -101,7 +137,7 @@ static int sin_part(lexer *L, sv_pterm *t)
             t->phase.v = -t->phase.v;
     }
     if (!take(L, ")"))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected ')' closing sin(");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected ')' closing sin(");
     t->has_sin = 1;
     return 0;
 }
@@ -112,16 +148,16 @@ static int group(lexer *L, sv_pterm *t)
     if (signed_number(L, &t->slope))
         return -1;
     if (!take_theta(L))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected θ in (slope θ + amplitude)");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected θ in (slope θ + amplitude)");
     int sg = take_sign(L);
     if (!sg)
-        return sv_fail(L->err, L->name, L->line, NULL, "expected + or - in (slope θ + amplitude)");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected + or - in (slope θ + amplitude)");
     if (number(L, &t->amp))
         return -1;
     if (sg < 0)
         t->amp.v = -t->amp.v;
     if (!take(L, ")"))
-        return sv_fail(L->err, L->name, L->line, NULL, "expected ')' closing the group");
+        return sv_fail(L->err, L->name, lex_line(L), NULL, "expected ')' closing the group");
     t->has_group = 1;
     return 0;
 }
@@ -136,22 +172,23 @@ static int expression(lexer *L, sv_pexpr *e)
             break;
         int sg = take_sign(L);
         if (!sg && !first)
-            return sv_fail(L->err, L->name, L->line, NULL, "expected + or - between terms at '%.20s'", L->s);
+            return sv_fail(L->err, L->name, lex_line(L), NULL, "expected + or - between terms at '%.20s'", L->s);
         if (!sg)
             sg = 1;
         first = 0;
         if (e->n >= SV_PR_MAXTERMS)
-            return sv_fail(L->err, L->name, L->line, NULL, "more than %d terms", SV_PR_MAXTERMS);
+            return sv_fail(L->err, L->name, lex_line(L), NULL, "more than %d terms", SV_PR_MAXTERMS);
         sv_pterm *t = &e->t[e->n++];
         memset(t, 0, sizeof *t);
-        t->line = L->line;
+        skip_ws(L);
+        t->line = lex_line(L);
         skip_ws(L);
         if (*L->s != '(') {
             if (number(L, &t->coef))
                 return -1;
             t->coef.v *= sg;
         } else if (sg < 0) {
-            return sv_fail(L->err, L->name, L->line, NULL, "a '-' before a bare group is not a printed form");
+            return sv_fail(L->err, L->name, lex_line(L), NULL, "a '-' before a bare group is not a printed form");
         }
         if (take(L, "("))
             if (group(L, t))
@@ -160,7 +197,7 @@ static int expression(lexer *L, sv_pexpr *e)
             if (sin_part(L, t))
                 return -1;
         if (t->has_group && !t->has_sin)
-            return sv_fail(L->err, L->name, L->line, NULL, "a (slope θ + amplitude) group needs sin(...)");
+            return sv_fail(L->err, L->name, lex_line(L), NULL, "a (slope θ + amplitude) group needs sin(...)");
     }
     if (e->n == 0)
         return sv_fail(L->err, L->name, L->line, NULL, "empty expression");
@@ -186,6 +223,7 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
     int lineno = 0;
     size_t pos = 0;
     char exprbuf[MAXTEXT];
+    segments seg = {0, {0}, {0}};
     sv_pexpr *cur = NULL;
     int curline = 0;
     exprbuf[0] = '\0';
@@ -212,11 +250,15 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
             if (strlen(exprbuf) + strlen(line) + 2 >= sizeof exprbuf)
                 return sv_fail(err, name, lineno, NULL, "expression too long");
             strcat(exprbuf, " ");
+            if (seg.n < MAXSEG) {
+                seg.off[seg.n] = strlen(exprbuf);
+                seg.line[seg.n++] = lineno;
+            }
             strcat(exprbuf, trim(line));
             continue;
         }
         if (cur) { /* the expression ended: parse it */
-            lexer L = {name, exprbuf, curline, err};
+            lexer L = {name, exprbuf, curline, err, exprbuf, &seg};
             if (expression(&L, cur))
                 return -1;
             cur->present = 1;
@@ -240,6 +282,8 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
             return sv_fail(err, name, lineno, NULL, "syntax error: expected 'key = value'");
         *eq = '\0';
         char *key = trim(s), *val = trim(eq + 1);
+        if (*key == '\0')
+            return sv_fail(err, name, lineno, NULL, "syntax error: empty key");
         if (sec < 0)
             return sv_fail(err, name, lineno, key, "outside any section");
         if (*val == '\0')
@@ -255,7 +299,7 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
                 return sv_fail(err, name, lineno, NULL, "key too long");
             strcpy(h->key, key);
             h->line = lineno;
-            lexer L = {name, val, lineno, err};
+            lexer L = {name, val, lineno, err, val, NULL};
             if (signed_number(&L, &h->val))
                 return -1;
             if (take(&L, "deg"))
@@ -277,7 +321,13 @@ int sv_printed_parse(const char *name, const char *text, size_t len, sv_printed 
             return sv_fail(err, name, lineno, key, "expression too long");
         strcpy(exprbuf, val);
         curline = lineno;
+        seg.n = 0;
     }
+    int any = p->nhdr > 0;
+    for (int i = 0; i < 4; i++)
+        any = any || p->e[i / 2][i % 2].present;
+    if (!any)
+        return sv_fail(err, name, 0, NULL, "nothing to check: no [header] key and no expression");
     return 0;
 }
 

@@ -9,7 +9,11 @@
  *     [NUMBER] [(NUMBER θ ± NUMBER)] sin(NUMBER θ [± NUMBER])
  * with '+' or '-' (also U+2212, U+2013) between terms; θ may be spelled
  * "theta".  Every printed number keeps its decimals (for "units of the last
- * printed digit").  Errors name file, line and reason. */
+ * printed digit"); a number with more than SV_PR_MAXDIGITS significant
+ * digits or decimals, or beyond the range of a double, is an error.  A file
+ * with neither a header key nor an expression is an error.  Errors name
+ * file, line (in a continued expression: the line of the offending token)
+ * and reason. */
 #ifndef SV_PRINTED_H
 #define SV_PRINTED_H
 
@@ -18,6 +22,8 @@
 
 #define SV_PR_MAXTERMS 16
 #define SV_PR_MAXHDR 16
+/* Most significant digits, and most decimals, of a printed number. */
+#define SV_PR_MAXDIGITS 17
 
 typedef struct {
     double v;

@@ -17,6 +17,8 @@ void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, 
             sv_buf_printf(b, "%s\t-\t", w->name);
         if (!gsl_finite(w->printed) && gsl_finite(w->computed))
             sv_buf_printf(b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
+        else if (gsl_finite(w->computed) && !gsl_finite(w->units))
+            sv_buf_printf(b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
         else if (gsl_finite(w->computed))
             sv_buf_printf(b, "%.*f\t%.1f\t%s\n", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
         else

@@ -70,7 +70,10 @@ int main(void)
     strcpy(L.r[0].id, "X1");
     strcpy(L.r[0].covers, "case1.during.psi.f6.phase, case9.*");
     sv_check_result r;
-    sv_check(&S, &p, &L, "case1", &r, &e);
+    rc = sv_check(&S, &p, &L, "case1", &r, &e);
+    check_int("sv_check succeeds", rc, 0, "setup");
+    if (rc)
+        return check_done("test_printed");
     const sv_check_row *w = row(&r, "during.psi.p.phase");
     check_true("phase 2.9826 + 2 pi matches (modulo 2 pi)", w && strcmp(w->verdict, "match") == 0, "check.h", w ? w->verdict : "no row");
     w = row(&r, "during.psi.f4.amp");
@@ -90,5 +93,6 @@ int main(void)
     check_true("omitted terms are reported", row(&r, "during.psi.f5.omitted") != NULL && nunexp >= 1, "check.c omitted", "f5 omitted");
     w = row(&r, "after.psi.const");
     check_true("after-slew constant -0.0798 = psi0* + A13*", w && strcmp(w->verdict, "match") == 0, "paper-notes rule 3", w ? w->verdict : "no row");
+    sv_check_result_free(&r);
     return check_done("test_printed");
 }

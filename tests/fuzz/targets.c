@@ -49,11 +49,14 @@ int sv_fuzz_printed(const uint8_t *data, size_t size)
             abort();
         ready = 1;
     }
-    static sv_check_result r;
-    if (sv_check(&s, &p, NULL, "case1", &r, &e) == 0)
+    sv_check_result r;
+    if (sv_check(&s, &p, NULL, "case1", &r, &e) == 0) {
         for (int i = 0; i < r.n; i++)
-            if (r.row[i].name[0] == '\0')
-                abort();
+            if (r.row[i].name[0] == '\0' || (gsl_finite(r.row[i].computed) && gsl_finite(r.row[i].printed) &&
+                                               r.row[i].units != r.row[i].units && strcmp(r.row[i].verdict, "match") == 0))
+                abort(); /* every row named; a row beyond any count of units never matches */
+        sv_check_result_free(&r);
+    }
     for (int a = 0; a < 2; a++)
         for (int u = 0; u < 2; u++)
             if (p.e[a][u].present) {
