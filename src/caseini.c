@@ -32,19 +32,14 @@ static char *trim(char *s)
 /* Parse "NUMBER [UNIT]".  Returns 0 or -1 with err. */
 static int parse_value(const char *name, int line, const sv_case_key *k, field *f, const char *v, sv_error *err)
 {
-    const char *p = v;
-    if (!(*p == '+' || *p == '-' || *p == '.' || (*p >= '0' && *p <= '9')))
-        return sv_fail(err, name, line, k->name, "'%s' is not a number", v);
-    if ((p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) ||
-        ((p[0] == '+' || p[0] == '-') && p[1] == '0' && (p[2] == 'x' || p[2] == 'X')))
-        return sv_fail(err, name, line, k->name, "'%s': hexadecimal numbers are not accepted", v);
-    char *end;
-    errno = 0;
-    double x = strtod(p, &end);
-    if (end == p)
-        return sv_fail(err, name, line, k->name, "'%s' is not a number", v);
-    if (errno == ERANGE || !gsl_finite(x))
-        return sv_fail(err, name, line, k->name, "'%s' is not a finite number in range", v);
+    double x;
+    const char *end;
+    sv_num_status st = sv_number_scan(v, &x, &end);
+    if (st != SV_NUM_OK) {
+        char why[600];
+        sv_number_reason(st, v, why, sizeof why);
+        return sv_fail(err, name, line, k->name, "%s", why);
+    }
     while (*end == ' ' || *end == '\t')
         end++;
     if (k->unit == SV_UNIT_ANGLE) {
@@ -213,7 +208,16 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             if (title_line)
                 return sv_fail(err, name, lineno, key, "duplicate key (first at line %d)", title_line);
             title_line = lineno;
-            snprintf(c->title, sizeof c->title, "%s", val);
+            /* cut at the length limit on a character boundary: the title
+               stays valid UTF-8 (no lead byte without its continuation) */
+            size_t tl = strlen(val);
+            if (tl >= sizeof c->title) {
+                tl = sizeof c->title - 1;
+                while (tl > 0 && ((unsigned char)val[tl] & 0xC0) == 0x80)
+                    tl--;
+            }
+            memcpy(c->title, val, tl);
+            c->title[tl] = '\0';
             continue;
         }
         const sv_case_key *k = NULL;

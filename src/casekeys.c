@@ -1,6 +1,8 @@
 /* casekeys.c -- the table of case-file keys (see casekeys.h). */
 #include "casekeys.h"
+#include <errno.h>
 #include <gsl/gsl_math.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -77,4 +79,50 @@ int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen)
     snprintf(why, whylen, "value %.6g out of range %s%.6g, %.6g]%s", v, k->lo_open ? "(" : "[", k->lo, k->hi,
              k->unit == SV_UNIT_ANGLE ? " rad" : "");
     return -1;
+}
+
+sv_num_status sv_number_scan(const char *p, double *v, const char **end)
+{
+    if (!(*p == '+' || *p == '-' || *p == '.' || (*p >= '0' && *p <= '9')))
+        return SV_NUM_NOT_A_NUMBER;
+    if ((p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) ||
+        ((p[0] == '+' || p[0] == '-') && p[1] == '0' && (p[2] == 'x' || p[2] == 'X')))
+        return SV_NUM_HEX;
+    char *e;
+    errno = 0;
+    double x = strtod(p, &e);
+    if (e == p)
+        return SV_NUM_NOT_A_NUMBER;
+    if (errno == ERANGE || !gsl_finite(x))
+        return SV_NUM_RANGE;
+    *v = x;
+    *end = e;
+    return SV_NUM_OK;
+}
+
+sv_num_status sv_number_parse(const char *s, double *v)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    const char *end;
+    double x;
+    sv_num_status st = sv_number_scan(s, &x, &end);
+    if (st != SV_NUM_OK)
+        return st;
+    while (*end == ' ' || *end == '\t')
+        end++;
+    if (*end)
+        return SV_NUM_NOT_A_NUMBER;
+    *v = x;
+    return SV_NUM_OK;
+}
+
+void sv_number_reason(sv_num_status st, const char *text, char *why, size_t whylen)
+{
+    if (st == SV_NUM_HEX)
+        snprintf(why, whylen, "'%s': hexadecimal numbers are not accepted", text);
+    else if (st == SV_NUM_RANGE)
+        snprintf(why, whylen, "'%s' is not a finite number in range", text);
+    else
+        snprintf(why, whylen, "'%s' is not a number", text);
 }

@@ -63,4 +63,21 @@ void sv_case_key_set(sv_case *c, const sv_case_key *k, double value, int is_deg,
    "value V out of range (LO, HI]" (and " rad" for angles) in why. */
 int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen);
 
+/* The number syntax of case files, also for --vary, --to and --tol: an
+   optional sign, decimal digits with an optional point and exponent
+   (strtod's decimal form); no hexadecimal, no inf/nan, nothing beyond the
+   range of a double (overflow or underflow). */
+typedef enum { SV_NUM_OK, SV_NUM_NOT_A_NUMBER, SV_NUM_HEX, SV_NUM_RANGE } sv_num_status;
+
+/* Scan a number at the start of s; *end just after it (on SV_NUM_OK). */
+sv_num_status sv_number_scan(const char *s, double *v, const char **end);
+
+/* The whole of s is one number (surrounding blanks allowed). */
+sv_num_status sv_number_parse(const char *s, double *v);
+
+/* The reason, as the case reader words it: "'TEXT' is not a number",
+   "'TEXT': hexadecimal numbers are not accepted", "'TEXT' is not a finite
+   number in range". */
+void sv_number_reason(sv_num_status st, const char *text, char *why, size_t whylen);
+
 #endif

@@ -21,12 +21,16 @@ static int parse_val(const char *s, const char *end, int angle, double *v, int *
         return sv_fail(err, NULL, 0, "--vary", "'%s': empty or too long value", spec);
     memcpy(buf, s, n);
     buf[n] = '\0';
-    char *e;
-    errno = 0;
-    double x = strtod(buf, &e);
-    if (e == buf || errno || !gsl_finite(x))
-        return sv_fail(err, NULL, 0, "--vary", "'%s': '%s' is not a finite number", spec, buf);
-    while (*e == ' ')
+    /* the number syntax of case files */
+    double x;
+    const char *e;
+    sv_num_status st = sv_number_scan(buf, &x, &e);
+    if (st != SV_NUM_OK) {
+        char why[200];
+        sv_number_reason(st, buf, why, sizeof why);
+        return sv_fail(err, NULL, 0, "--vary", "'%s': %s", spec, why);
+    }
+    while (*e == ' ' || *e == '\t')
         e++;
     if (angle) {
         if (strcmp(e, "deg") == 0) *is_deg = 1;
@@ -181,6 +185,25 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_v
         total *= v[k].n;
     if (total > SV_SWEEP_MAXN)
         return sv_fail(err, NULL, 0, "--vary", "%ld grid points is more than %d", total, SV_SWEEP_MAXN);
+    /* every grid value finite and inside its key's range, as the case
+       reader requires of a case file */
+    for (int k = 0; k < nv; k++) {
+        const sv_case_key *ck = sv_case_key_find(v[k].key);
+        if (!ck)
+            return sv_fail(err, NULL, 0, "--vary", "unknown key '%s'", v[k].key);
+        for (long i = 0; i < v[k].n; i++) {
+            double g = grid_value(&v[k], i);
+            if (!gsl_finite(g))
+                return sv_fail(err, NULL, 0, "--vary", "%s: grid point %ld of %ld is not a finite number (FROM:TO too wide)",
+                               v[k].key, i + 1, v[k].n);
+            sv_case c = *base;
+            sv_case_key_set(&c, ck, g, v[k].is_deg, mode);
+            char why[200];
+            if (sv_case_key_check(ck, sv_case_key_get(&c, ck), why, sizeof why))
+                return sv_fail(err, NULL, 0, "--vary", "%s: grid point %ld of %ld (%.10g%s): %s", v[k].key, i + 1, v[k].n,
+                               g, v[k].angle ? (v[k].is_deg ? " deg" : " rad") : "", why);
+        }
+    }
     sweep_ctx x = {base, mode, form, v, nv, points, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)

@@ -2,7 +2,10 @@
  * every point.
  *
  * --vary KEY=FROM:TO:N : N >= 1 points from FROM to TO inclusive, in the case
- * file's units (angles need deg or rad, e.g. delta_theta=5deg:10deg:4).
+ * file's units (angles need deg or rad, e.g. delta_theta=5deg:10deg:4) and
+ * number syntax.  Every grid value must be finite and inside its key's range
+ * (casekeys.h), else sv_sweep fails "--vary: KEY: grid point I of N (V): value
+ * V out of range ..." before any point is solved, as the case reader would.
  * Each point: the case with the varied values (degrees converted with the
  * --radians mode), validated, solved, and compared with the numerical
  * solution over 1/12 orbit (points: SV_SWEEP_POINTS, or more when needed
@@ -10,8 +13,8 @@
  * points > 0 is used as it is, and *coarse counts the grid points where it
  * is below that need).  Rows come out in grid
  * order (first KEY slowest) whatever the number of worker threads, so the
- * output bytes do not depend on -j.  A point that is out of range or
- * degenerate gets its reason in the status column and '-' for its errors. */
+ * output bytes do not depend on -j.  A point that is degenerate gets its
+ * reason in the status column and '-' for its errors. */
 #ifndef SV_SWEEP_H
 #define SV_SWEEP_H
 
