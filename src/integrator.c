@@ -99,12 +99,21 @@ void sv_theta_grid(double end, size_t n, double *theta)
 
 int sv_stepper_known(const char *name) { return step_type(name) != NULL; }
 
-/* Advance y from *t to t1 with one phase's system. */
-static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, double *y, sv_error *err)
+/* Advance y from *t to t1 with one phase's system, within the phase's
+   step budget: gsl_odeiv2_driver_apply counts its nmax afresh on every call
+   (every sample point), so the budget left in this phase is set before each
+   call; the steps are those of the phase's evolve object, as --stats shows. */
+static int advance(gsl_odeiv2_driver *d, ode_ctx *x, double *t, double t1, double *y, unsigned long budget,
+                   sv_error *err)
 {
     if (t1 <= *t)
         return 0;
-    int st = gsl_odeiv2_driver_apply(d, t, t1, y);
+    unsigned long used = d->e->count;
+    int st = GSL_EMAXITER;
+    if (used < budget) {
+        gsl_odeiv2_driver_set_nmax(d, budget - used);
+        st = gsl_odeiv2_driver_apply(d, t, t1, y);
+    }
     if (st != GSL_SUCCESS) {
         if (x->bad)
             return sv_fail(err, NULL, 0, NULL, "integrator failed at theta = %.9g: singular mass matrix of (%s)",
@@ -145,13 +154,13 @@ int sv_integrate_modes(const sv_case *c, const sv_integ_opts *o, const double *t
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
     if (!d)
         return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
-    gsl_odeiv2_driver_set_nmax(d, o->max_steps ? o->max_steps : SV_DEFAULT_MAX_STEPS);
+    const unsigned long budget = o->max_steps ? o->max_steps : SV_DEFAULT_MAX_STEPS;
     unsigned long steps = 0, failed = 0;
     int rc = 0;
     for (size_t j = 0; j < n && rc == 0; j++) {
         double tj = theta[j];
         if (!x.after && tj > c->dtheta) {
-            rc = advance(d, &x, &t, c->dtheta, y, err);
+            rc = advance(d, &x, &t, c->dtheta, y, budget, err);
             if (rc)
                 break;
             /* end of the slew: switch to (14)-(15) with a fresh driver */
@@ -163,9 +172,8 @@ int sv_integrate_modes(const sv_case *c, const sv_integ_opts *o, const double *t
             d = gsl_odeiv2_driver_alloc_y_new(&sys, T, h0, o->tol, o->tol);
             if (!d)
                 return sv_fail(err, NULL, 0, NULL, "cannot allocate the GSL driver");
-            gsl_odeiv2_driver_set_nmax(d, o->max_steps ? o->max_steps : SV_DEFAULT_MAX_STEPS);
         }
-        rc = advance(d, &x, &t, tj, y, err);
+        rc = advance(d, &x, &t, tj, y, budget, err);
         if (rc == 0)
             memcpy(out + j * x.dim, y, x.dim * sizeof *y);
     }
