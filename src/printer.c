@@ -9,13 +9,13 @@
 #include <string.h>
 
 typedef struct {
-    const char *theta, *psi, *eps, *eps_l, *Dtheta, *Dalpha, *alpha0, *deg, *r_v, *mul;
+    const char *theta, *psi, *eps, *eps_l, *Dtheta, *Dalpha, *alpha0, *deg, *r_v, *mul, *approx;
 } symbols;
 
 static const symbols SYM[3] = {
-    {"θ", "ψ", "ε", "ε_l", "Δθ", "Δα", "α0", "°", "r_v", ""},
-    {"*theta", "psi", "eps", "eps_l", "Dtheta", "Dalpha", "alpha0", " deg", "r_v", "*"},
-    {"\\theta", "\\psi", "\\epsilon", "\\epsilon_l", "\\Delta\\theta", "\\Delta\\alpha", "\\alpha_0", "^\\circ", "r_v", ""},
+    {"θ", "ψ", "ε", "ε_l", "Δθ", "Δα", "α0", "°", "r_v", "", "≈"},
+    {"*theta", "psi", "eps", "eps_l", "Dtheta", "Dalpha", "alpha0", " deg", "r_v", "*", "~"},
+    {"\\theta", "\\psi", "\\epsilon", "\\epsilon_l", "\\Delta\\theta", "\\Delta\\alpha", "\\alpha_0", "^\\circ", "r_v", "", "\\approx"},
 };
 
 /* "%.4f" without a negative zero */
@@ -87,14 +87,52 @@ void sv_print_expression(sv_buf *b, const sv_solution *s, int after, int is_u, s
     }
 }
 
+/* One value of the header: "NAME = V" in the paper's layout (fmt) when that
+   reads back as the same double; else, for a value the case file wrote
+   (exact_ok), the shortest %g form that does (up to 10 digits); else
+   "NAME ≈ V" in the paper's layout: a value is never rounded to a
+   different number without saying so. */
+static void hdr_value(sv_buf *b, const symbols *y, const char *name, double v, const char *fmt, const char *unit,
+                      int exact_ok)
+{
+    char t[64], paper[64];
+    snprintf(paper, sizeof paper, fmt, v);
+    snprintf(t, sizeof t, "%s", paper);
+    int exact = strtod(t, NULL) == v;
+    for (int p = 1; p <= 10 && !exact && exact_ok; p++) {
+        snprintf(t, sizeof t, "%.*g", p, v);
+        exact = strtod(t, NULL) == v;
+    }
+    sv_buf_printf(b, "%s %s %s%s", name, exact ? "=" : y->approx, exact ? t : paper, unit);
+}
+
 void sv_print_header(sv_buf *b, const sv_case *c, sv_radians_mode mode, sv_style st)
 {
     const symbols *y = &SYM[st];
     double psi_deg = c->psi_init * 180 / M_PI;
-    sv_buf_printf(b, "%s = %g  %s = %g%s  %s(0) = %.1f%s  u(0) = %.1f  %s = %g\n", y->eps, c->eps, y->Dtheta,
-                  c->dtheta_deg, y->deg, y->psi, psi_deg, y->deg, c->u_init, y->r_v, c->r_v);
-    sv_buf_printf(b, "%s = %.1f  %s = %g%s  %s'(0) = %.1f  u'(0) = %.1f  %s = %g%s\n", y->eps_l, c->eps_l, y->Dalpha,
-                  c->dalpha_deg, y->deg, y->psi, c->dpsi_init, c->du_init, y->alpha0, c->alpha0_deg, y->deg);
+    char psi0[32], dpsi0[32];
+    snprintf(psi0, sizeof psi0, "%s(0)", y->psi);
+    snprintf(dpsi0, sizeof dpsi0, "%s'(0)", y->psi);
+    hdr_value(b, y, y->eps, c->eps, "%g", "", 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, y->Dtheta, c->dtheta_deg, "%g", y->deg, 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, psi0, psi_deg, "%.1f", y->deg, 0); /* from radians: derived */
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, "u(0)", c->u_init, "%.1f", "", 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, y->r_v, c->r_v, "%g", "", 1);
+    sv_buf_puts(b, "\n");
+    hdr_value(b, y, y->eps_l, c->eps_l, "%.1f", "", 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, y->Dalpha, c->dalpha_deg, "%g", y->deg, 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, dpsi0, c->dpsi_init, "%.1f", "", 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, "u'(0)", c->du_init, "%.1f", "", 1);
+    sv_buf_puts(b, "  ");
+    hdr_value(b, y, y->alpha0, c->alpha0_deg, "%g", y->deg, 1);
+    sv_buf_puts(b, "\n");
     sv_buf_printf(b, "(radians: %s; %s = %.10g rad, %s = %.10g rad, %s(0) = %.10g rad)\n",
                   mode == SV_RAD_PAPER ? "paper, 4 decimals" : "exact", y->Dtheta, c->dtheta, y->Dalpha, c->dalpha,
                   y->psi, c->psi_init);
