@@ -138,9 +138,9 @@ $(R)/tex/accuracy.tex: $(CASES:%=$(R)/data/compare%.json) scripts/report_tables.
 $(R)/tex/acc%.tex: $(R)/data/compare%.json scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py accline $< > $@.tmp && mv $@.tmp $@
-$(R)/tex/errata.tex: paper/errata.tsv scripts/report_tables.py
+$(R)/tex/errata.tex: paper/errata.tsv report/errata_math.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
-	$(PY) scripts/report_tables.py errata $< > $@.tmp && mv $@.tmp $@
+	$(PY) scripts/report_tables.py errata $< report/errata_math.tsv > $@.tmp && mv $@.tmp $@
 $(R)/tex/verdict.tex: $(PCASES:%=$(R)/data/check%.tsv) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py verdict $(PCASES:%=$(R)/data/check%.tsv) > $@.tmp && mv $@.tmp $@

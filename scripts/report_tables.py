@@ -5,7 +5,7 @@ Standard library only.  Subcommands (each writes LaTeX to stdout):
   accuracy COMPARE.json...   accuracy table of the closed forms, all cases
   check CHECK.tsv            printed-versus-ours table of one case
   checksummary CHECK.tsv...  one summary line per case and the totals
-  errata ERRATA.tsv          the errata ledger
+  errata ERRATA.tsv [MATH.tsv]  the errata ledger (forms as math from MATH.tsv)
   versions                   tool versions (gcc, GSL, gnuplot, pdfTeX, latexmk)
   accline COMPARE.json       one case's accuracy sentence
   casemarks CASE.ini...      TSV "case delta_theta_deg r_v length_ratio" for the maps
@@ -99,9 +99,101 @@ def checksummary(paths):
     return '\n'.join(out)
 
 
-def errata(path):
-    out = [r'\begin{small}\begin{longtable}{p{0.05\textwidth}p{0.14\textwidth}p{0.17\textwidth}p{0.17\textwidth}p{0.36\textwidth}}\toprule',
-           r'id & where & printed & what we use & evidence (and test) \\\midrule\endhead']
+# ASCII names of the ledger's text and their LaTeX (whole words only)
+TOKENS = {
+    'psi0*': r'\psi_0^*', 'psi0': r'\psi_0', "psi~'": r"\tilde\psi'", 'psi~': r'\tilde\psi', "psi'": r"\psi'", 'psi': r'\psi',
+    'omega_p*': r'\omega^*_p', 'omega_v*': r'\omega^*_v', 'omega_p': r'\omega_p', 'omega_v': r'\omega_v', 'omega': r'\omega',
+    "gamma'_p": r"\gamma'_p", "gamma'_v": r"\gamma'_v", 'gamma_p(0)': r'\gamma_p(0)', 'gamma_v(0)': r'\gamma_v(0)',
+    'gamma_p': r'\gamma_p', 'gamma_v': r'\gamma_v', 'gamma7': r'\gamma_7', 'gamma6': r'\gamma_6', 'gamma*': r'\gamma^*',
+    'alpha_p': r'\alpha_p', 'alpha_v': r'\alpha_v', 'alpha0': r'\alpha_0', "alpha''": r"\alpha''", "alpha'": r"\alpha'", 'alpha': r'\alpha',
+    "A'_p": r"A'_p", "A'_v": r"A'_v", 'A_p(0)': r'A_p(0)', 'A_v(0)': r'A_v(0)', 'A_p': r'A_p', 'A_v': r'A_v', 'A*': r'A^*',
+    'Dtheta': r'\Delta\theta', 'Dalpha': r'\Delta\alpha', 'Delta': r'\Delta', 'theta': r'\theta', 'pi': r'\pi',
+    'eps_l': r'\epsilon_l', 'eps3': r'\epsilon_3', 'eps': r'\epsilon', 'beta1': r'\beta_1', 'beta2': r'\beta_2', 'r_v': r'r_v',
+    'C11': 'C_{11}', 'C12': 'C_{12}', 'C13': 'C_{13}', 'C14': 'C_{14}', 'C21': 'C_{21}', 'C22': 'C_{22}', 'C23': 'C_{23}', 'C24': 'C_{24}',
+    'A14': 'A_{14}', 'A15': 'A_{15}', 'A16': 'A_{16}', 'A24': 'A_{24}', 'A25': 'A_{25}', 'A26': 'A_{26}',
+    'F3': 'F_3', 'G3': 'G_3', 'M12': r'\mathcal M_{12}', 'M21': r'\mathcal M_{21}',
+    '^2': '^2', '<': '<', '>': '>', 'omega5': r'\omega_5', 'omega9': r'\omega_9',
+}
+_TOK = re.compile('|'.join(re.escape(k) for k in sorted(TOKENS, key=len, reverse=True)))
+_NUM = re.compile(r'-\d+(?:\.\d+)?(?:e[-+]?\d+)?|\d+\.\d+(?:e[-+]?\d+)?|\d+e[-+]?\d+')  # not plain integers
+# references to notes outside the repository, replaced by what they stand for
+OUTSIDE = [(re.compile(r',? ?paper-notes,? rule 5'), ", the paper's own assumption before (46)"),
+           (re.compile(r'report section 5'), 'Section 8')]
+
+
+def tex_number(m):
+    x = m
+    mant, _, exp = x.partition('e')
+    mant = mant.replace('-', '{-}') if mant.startswith('-') else mant
+    return '$%s\\times10^{%d}$' % (mant, int(exp)) if exp else '$%s$' % mant
+
+
+def prose(text):
+    """Ledger text as LaTeX: its ASCII names as symbols, numbers with true minus
+    signs and x10^n, the rest escaped."""
+    for rx, rep in OUTSIDE:
+        text = rx.sub(rep, text)
+    out, i = [], 0
+    while i < len(text):
+        prev = text[i - 1] if i else ' '
+        m = _TOK.match(text, i)
+        if m and not prev.isalpha():
+            end = m.end()
+            if not (m.group()[-1].isalnum() and end < len(text) and text[end].isalnum()):
+                out.append('$%s$' % TOKENS[m.group()])
+                i = end
+                continue
+        n = _NUM.match(text, i)
+        if n and not (prev.isalnum() or prev in '._'):
+            out.append(tex_number(n.group()))
+            i = n.end()
+            continue
+        out.append(esc(text[i]))
+        i += 1
+    s = ''.join(out).replace('$$', '')
+    return re.sub(r'\$(\s*[=+/]\s*)\$', r'\1', s)  # "$a$ = $b$" -> "$a = b$"
+
+
+def errata_math(path):
+    rows = {}
+    try:
+        for line in open(path, encoding='utf-8'):
+            if line.startswith('#') or not line.strip():
+                continue
+            f = line.rstrip('\n').split('\t')
+            rows[f[0]] = (f[1], f[2])
+    except OSError:
+        pass
+    return rows
+
+
+def u1_table(printed, evidence):
+    """U1's evidence as a table: printed, ours, (47) integrated, and the pitch error
+    with either set of rates, Cases 1-4 (numbers from the ledger row)."""
+    def four(label, text):
+        m = re.search(re.escape(label) + r'\s*=\s*([-\d.]+), ([-\d.]+), ([-\d.]+), ([-\d.]+)', text)
+        return list(m.groups()) if m else None
+    rows = [("$A'_p$ printed", four("A'_p", printed)), ("$A'_p$ ours, (50)", four("A'_p", evidence)),
+            ("$A'_p$, (47) integrated over the slew", four("A'_p", evidence.split('no averaging')[-1]) if 'no averaging' in evidence else None),
+            ("$\\omega_p+\\gamma'_p$ printed", four("omega_p+gamma'_p", printed)),
+            ("$\\omega_p+\\gamma'_p$ ours", four("omega_p+gamma'_p", evidence))]
+    m = re.search(r'all four cases \(([-\de.]+), ([-\de.]+), ([-\de.]+), ([-\de.]+) rad; with the printed [^)]*? ([-\de.]+), ([-\de.]+), ([-\de.]+), ([-\de.]+)\)', evidence)
+    if m:
+        rows.append(('pitch error during the slew, our rates (rad)', list(m.groups()[:4])))
+        rows.append(('pitch error during the slew, printed rates (rad)', list(m.groups()[4:])))
+    if any(r[1] is None for r in rows):
+        return None
+    out = [r'\begin{center}\small\begin{tabular}{lrrrr}\toprule & Case 1 & Case 2 & Case 3 & Case 4 \\\midrule']
+    for label, vals in rows:
+        out.append(label + ' & ' + ' & '.join(tex_number(v) for v in vals) + r' \\')
+    out.append(r'\bottomrule\end{tabular}\end{center}')
+    return '\n'.join(out)
+
+
+def errata(path, mathpath=None):
+    math = errata_math(mathpath) if mathpath else {}
+    kinds = {'equation': 'equation erratum', 'misprint': 'misprinted number', 'open': 'open question'}
+    out = []
     for line in open(path, encoding='utf-8'):
         line = line.rstrip('\n')
         if not line or line.startswith('#') or line.startswith('id\t'):
@@ -110,9 +202,19 @@ def errata(path):
         if len(f) != 8:
             sys.exit('report_tables: %s: a row without 8 columns' % path)
         ident, kind, where, covers, printed, used, evidence, test = f
-        out.append(r'\textbf{%s} & %s (%s) & %s & %s & %s \emph{[%s]} \\' % (
-            esc(ident), esc(where), esc(kind), esc(printed), esc(used), esc(evidence), esc(test)))
-    out.append(r'\bottomrule\end{longtable}\end{small}')
+        out.append(r'\paragraph{%s} %s, %s.' % (esc(ident), prose(where), kinds.get(kind, esc(kind))))
+        if ident in math:
+            p, u = math[ident]
+            out.append(r'\begin{align*}\text{printed:}\quad&%s\\\text{used:}\quad&%s\end{align*}' % (p, u))
+        else:
+            out.append(r'\emph{Printed:} %s.  \emph{Used:} %s.' % (prose(printed), prose(used)))
+        table = u1_table(printed, evidence) if ident == 'U1' else None
+        out.append(r'\emph{Evidence:} %s.' % prose(evidence).rstrip('.'))
+        if table:
+            out.append(r'In numbers (Table~\ref{t:u1}):' + '\n' + r'\begin{table}[htbp]\centering' + table.replace(r'\begin{center}', '').replace(r'\end{center}', '') +
+                       r'\caption[U1: the during-slew rates]{U1: the during-slew rates, printed and ours, and what each set gives against '
+                       r'the numerical solution.  Regenerate: \cmd{build/tests/test\_errata} (row U1).}\label{t:u1}\end{table}')
+        out.append(r'\emph{Test:} \texttt{%s}.' % esc(test))
     return '\n'.join(out)
 
 
@@ -279,7 +381,7 @@ def main(argv):
         sys.exit(__doc__)
     cmd, args = argv[1], argv[2:]
     fn = {'accuracy': lambda: accuracy(args), 'check': lambda: check(args[0]),
-          'checksummary': lambda: checksummary(args), 'errata': lambda: errata(args[0]),
+          'checksummary': lambda: checksummary(args), 'errata': lambda: errata(args[0], args[1] if len(args) > 1 else None),
           'versions': versions, 'casemarks': lambda: casemarks(args), 'accline': lambda: accline(args[0]),
           'verdict': lambda: verdict(args), 'matrix': lambda: matrix(args),
           'warmup': lambda: warmup(args[0])}.get(cmd)
