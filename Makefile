@@ -81,7 +81,7 @@ FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $
           $(R)/fig/workprec.tex $(R)/fig/warmup.tex
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
-          $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/derivsummary.tex \
+          $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/flips1.tex $(R)/tex/derivsummary.tex \
           $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
           $(foreach k,1 2 3 4 5,$(R)/tex/exercise$(k).tex)
 # the report's text: report.tex orders the sections of report/*.tex
@@ -126,6 +126,9 @@ $(R)/tex/trace%.tex: cases/case%.ini $(SV)
 $(R)/tex/check%.tex: $(R)/data/check%.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py check $< > $@.tmp && mv $@.tmp $@
+$(R)/tex/flips%.tex: $(R)/data/check%.tsv $(R)/data/exactcheck%.tsv scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py flips $(R)/data/check$*.tsv $(R)/data/exactcheck$*.tsv > $@.tmp && mv $@.tmp $@
 $(R)/tex/exactcheck%.tex: $(R)/data/exactcheck%.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py checksummary $< > $@.tmp && mv $@.tmp $@
