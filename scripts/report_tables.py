@@ -34,7 +34,7 @@ def sci(x):
 
 
 def accuracy(paths):
-    out = [r'\begin{center}\small\begin{tabular}{lrrrrrrrr}\toprule',
+    out = [r'\begin{center}\footnotesize\setlength{\tabcolsep}{4pt}\begin{tabular}{lrrrrrrrr}\toprule',
            r' & \multicolumn{4}{c}{$\psi$ (rad)} & \multicolumn{4}{c}{$u$} \\',
            r'\cmidrule(lr){2-5}\cmidrule(lr){6-9}',
            r'case & max (51)-(52) & RMS & max (40) & rel. & max (51)-(52) & RMS & max (40) & rel. \\\midrule']
@@ -110,7 +110,7 @@ def check(path):
         key = '.'.join(part[:3]) if len(part) == 4 else '.'.join(part[:2])
         field = part[3] if len(part) == 4 else part[2]
         terms.setdefault(key, {})[field] = r[1]
-    out = [r'\begin{small}\begin{longtable}{@{}>{$}l<{$}lrrrl@{}}\toprule',
+    out = [r'\begin{footnotesize}\setlength{\tabcolsep}{4pt}\begin{longtable}{@{}>{$}l<{$}lrrrl@{}}\toprule',
            r'\text{printed term} & number & printed & ours & diff & verdict \\\midrule\endhead']
     last = None
     for name, printed, ours, diff, verdict in rows:
@@ -134,7 +134,7 @@ def check(path):
         last = key
         num = lambda x: ('$%s$' % x.replace('-', '-')) if re.match(r'^-?[\d.]+$', x) else esc(x)
         out.append(r'%s & %s & %s & %s & %s & %s \\' % (label, word, num(printed), num(ours), num(diff), v))
-    out.append(r'\bottomrule\end{longtable}\end{small}')
+    out.append(r'\bottomrule\end{longtable}\end{footnotesize}')
     out.append(r'\noindent\emph{%s.}' % esc(summary))
     return '\n'.join(out)
 
@@ -316,7 +316,7 @@ def first_line(cmd):
 def versions():
     items = [('C compiler', ['cc', '--version']), ('GSL', ['pkg-config', '--modversion', 'gsl']),
              ('gnuplot', ['gnuplot', '--version']), ('pdfTeX', ['pdftex', '--version']),
-             ('latexmk', ['latexmk', '--version'])]
+             ('latexmk', ['latexmk', '--version']), ('Python', [sys.executable, '--version'])]
     out = [r'\begin{center}\small\begin{tabular}{ll}\toprule tool & version \\\midrule']
     for name, cmd in items:
         out.append(r'%s & \texttt{%s} \\' % (name, esc(first_line(cmd))))

@@ -59,12 +59,7 @@ void sv_print_expression(sv_buf *b, const sv_solution *s, int after, int is_u, s
     size_t line_start = b->len;
     for (int i = 0; i < n; i++) {
         const sv_term *x = &t[i];
-        /* LaTeX: break the line before a term once about 100 characters
-           of source (roughly 60% of the text width) have been written */
-        if (st == SV_STYLE_TEX && i > 0 && b->len - line_start > 100) {
-            sv_buf_puts(b, "\\\\\n  &\\quad");
-            line_start = b->len;
-        }
+        size_t term_start = b->len;
         if (x->has_coef) {
             signed_join(b, i == 0, x->coef);
             num(b, fabs(x->coef));
@@ -84,6 +79,21 @@ void sv_print_expression(sv_buf *b, const sv_solution *s, int after, int is_u, s
         }
         if (x->has_sin)
             sin_part(b, x, y, st);
+        /* LaTeX: break the line before a term that would take the line past
+           about 105 characters of source (the text width at 11pt) */
+        if (st == SV_STYLE_TEX && i > 0 && b->len - line_start > 105) {
+            size_t n = b->len - term_start;
+            char *term = malloc(n + 1);
+            if (term) {
+                memcpy(term, b->data + term_start, n);
+                term[n] = '\0';
+                b->len = term_start;
+                sv_buf_puts(b, "\\\\\n  &\\quad");
+                line_start = b->len;
+                sv_buf_puts(b, term);
+                free(term);
+            }
+        }
     }
 }
 

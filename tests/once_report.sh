@@ -6,6 +6,7 @@
 cd "$(dirname "$0")/.." || exit 1
 . "$(dirname "$0")/lib.sh"
 S=build/slewvop
+PY=$(command -v python3 || echo /usr/bin/python3)
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 if ! command -v latexmk >/dev/null || ! command -v pdflatex >/dev/null || ! command -v gnuplot >/dev/null \
    || ! command -v pdftotext >/dev/null; then
@@ -50,7 +51,27 @@ for k in 1 2 3 4 5 6 7 8; do
             || bad "report shows case$k's closed form" "pdftotext" "'$want' not found"
     done
 done
-for s in "The method step by step" "Printed versus ours" "The errata ledger" "Paper radians and exact radians" "Reproducibility"; do
+# issue 13: metadata, bibliography, layout, the verdict, the warm-up figure
+info=$(pdfinfo "$T/a/report.pdf" 2>/dev/null)
+for k in Title Author Subject Keywords; do
+    echo "$info" | grep -qE "^$k: +[^ ]" && ok "PDF metadata: $k" "issue 13 metadata" || bad "PDF metadata $k" "issue 13 metadata" "empty"
+done
+grep -qF "References" "$T/r.txt" && grep -qF "Butenin" "$T/r.txt" && grep -qF "GNU Scientific Library" "$T/r.txt" \
+    && grep -qF "Dormand" "$T/r.txt" && grep -qF "gnuplot: an" "$T/r.txt" \
+    && ok "bibliography: the paper, Butenin, GSL, Dormand-Prince, gnuplot" "issue 13" || bad "bibliography" "issue 13" "missing entries"
+n=$(grep -c '^Overfull' "$log")
+[ "$n" = 0 ] && ok "no overfull boxes in the LaTeX log" "issue 13 layout" || bad "overfull boxes" "issue 13 layout" "$n: $(grep -m2 -A1 '^Overfull' "$log" | tr '\n' ' ')"
+grep -q '¡' "$T/r.txt" && bad "no '¡' (a < in OT1 roman)" "issue 13" "found" || ok "no '¡' in the PDF text (< typeset as math)" "issue 13"
+grep -q '^1 *Verdict' "$T/r.txt" && grep -qE 'distinct (computed )?quantities' "$T/r.txt" \
+    && ok "the first section is the Verdict, with the honest count" "issue 13" || bad "verdict section" "issue 13" "missing"
+grep -qF "The warm-up" "$T/r.txt" && [ -s "$T/a/build/report/fig/warmup.pdf" ] \
+    && ok "the warm-up figure (slewvop warmup) is in the PDF" "issue 13" || bad "warm-up figure" "issue 13" "missing"
+grep -qF "List of Figures" "$T/r.txt" && grep -qF "List of Tables" "$T/r.txt" && ok "lists of figures and tables" "issue 13" || bad "lists" "issue 13" "missing"
+head -8 "$T/r.txt" | grep -q "commit" && ok "title page names the commit and its date" "issue 13 provenance" || bad "title page commit" "issue 13" "$(head -8 "$T/r.txt")"
+bl=$("$PY" scripts/blank_pages.py "$T/a/report.pdf" | tail -1)
+k=$(echo "$bl" | sed -n 's/.*not ending a part: \([0-9]*\)$/\1/p')
+[ -n "$k" ] && [ "$k" -le 3 ] && ok "at most 3 pages more than 40% blank inside a part ($bl)" "issue 13 layout" || bad "half-empty pages" "issue 13 layout" "$bl"
+for s in "Verdict" "Notation" "The method step by step" "Printed versus ours" "The errata ledger" "Paper radians and exact radians" "Reproducibility"; do
     grep -qF "$s" "$T/r.txt" && ok "report has section '$s'" "issue 4 sections" || bad "section '$s'" "issue 4 sections" "missing"
 done
 exit 0
