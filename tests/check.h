@@ -65,6 +65,14 @@ static inline void check_true(const char *name, int ok, const char *src, const c
     check_report(ok, name, src, "%s", what);
 }
 
+/* A call that must succeed (return 0); msg: its error message.  Returns rc,
+   so that a test can stop using a result it does not have. */
+static inline int check_rc(const char *name, int rc, const char *msg)
+{
+    check_report(rc == 0, name, "return value", "returned %d%s%s", rc, rc ? ": " : "", rc ? msg : "");
+    return rc;
+}
+
 static inline int check_done(const char *prog)
 {
     printf("%s: %d passed, %d failed\n", prog, check_npass, check_nfail);

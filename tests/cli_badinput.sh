@@ -127,9 +127,16 @@ expect_error "check: missing printed argument" "check: missing argument" check "
 expect_error "integrator failure (step budget)" "$G: integrator failed at theta = " integrate "$G" --max-steps 10 --points 2 --to orbit
 # degenerate physics: see tests/test_degenerate.c (a resonance found with a GSL
 # root finder, singular matrices) and the case file it writes
+# (written by that test program: run it here when it has not run, and fail
+# rather than skip when the case cannot be had)
+if [ ! -f build/degenerate/resonance.ini ] && [ -x "$(dirname "$S")/tests/test_degenerate" ]; then
+    "$(dirname "$S")/tests/test_degenerate" >/dev/null 2>&1
+fi
 if [ -f build/degenerate/resonance.ini ]; then
     for c in solve analytic compare trace; do
         expect_error "resonance: $c" "build/degenerate/resonance.ini: Delta_i: resonance: Delta_9 = " $c build/degenerate/resonance.ini
     done
+else
+    bad "resonance case" "tests/test_degenerate.c" "build/degenerate/resonance.ini missing and $(dirname "$S")/tests/test_degenerate not built"
 fi
 exit 0

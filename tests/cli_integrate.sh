@@ -20,7 +20,7 @@ first=$("$S" integrate cases/case2.ini --points 2 | sed -n 2p)
 # -o writes atomically the same bytes
 "$S" integrate cases/case3.ini --points 50 -o "$T/a.tsv" && "$S" integrate cases/case3.ini --points 50 > "$T/b.tsv"
 cmp -s "$T/a.tsv" "$T/b.tsv" && ok "-o FILE equals stdout" "issue 2 interface" || bad "-o FILE" "issue 2 interface" "differs"
-ls "$T" | grep -q tmp && bad "-o leaves no temporary" "atomic write" "found" || ok "-o leaves no temporary file" "atomic write"
+[ -s "$T/a.tsv" ] && ! ls "$T" | grep -q tmp && ok "-o leaves no temporary file" "atomic write" || bad "-o leaves no temporary" "atomic write" "found, or no output"
 # same input, same bytes
 "$S" integrate cases/case3.ini --points 50 > "$T/c.tsv"; cmp -s "$T/b.tsv" "$T/c.tsv" && ok "deterministic output" "brief: same input, same bytes" || bad "determinism" "brief" "differs"
 # --help on the command

@@ -100,7 +100,9 @@ sed "s/^title = .*/title = $t/" cases/case1.ini > "$T/t.ini"
 # --- the paper header: exact where it can be, marked where it rounds
 "$S" solve cases/case8.ini 2>/dev/null | sed -n 2p | grep -qF 'ψ(0) ≈ 5.7°' && ok "header: psi = 0.1 rad is printed 'ψ(0) ≈ 5.7°'" "no silent rounding" \
     || bad "header approx" "no silent rounding" "$("$S" solve cases/case8.ini 2>/dev/null | sed -n 2p)"
-"$S" solve cases/case1.ini 2>/dev/null | sed -n 2,3p | grep -q '≈' && bad "header case 1" "exact header" "≈ in case 1" || ok "header: case 1 unchanged, no ≈" "paper layout kept"
+h=$("$S" solve cases/case1.ini 2>/dev/null | sed -n 2,3p)
+[ "$h" = "$(printf 'ε = 0.02  Δθ = 10°  ψ(0) = 0.0°  u(0) = 0.0  r_v = 60\nε_l = 3.0  Δα = 30°  ψ'"'"'(0) = 0.0  u'"'"'(0) = 0.0  α0 = 0°')" ] \
+    && ok "header: case 1 unchanged, no ≈" "paper layout kept" || bad "header case 1" "exact header" "$h"
 sed "s/^r_v = .*/r_v = 59.99948785/; s/^length_ratio = .*/length_ratio = 3.25/" cases/case1.ini > "$T/r.ini"
 h=$("$S" solve "$T/r.ini" 2>/dev/null | sed -n 2,3p)
 echo "$h" | grep -qF 'r_v = 59.99948785' && echo "$h" | grep -qF 'ε_l = 3.25' && ok "header: r_v = 59.99948785 and ε_l = 3.25 as written, not 59.9995 and 3.2" "no silent rounding" \

@@ -26,8 +26,48 @@ tr=$("$S" trace cases/case1.ini 2>/dev/null)
 for eq in "(17)-(19)" "(22)" "(23)-(27)" "(28)-(31)" "(41)-(43), (48)" "(44)-(45)" "(46)-(50)" "(51)" "(17), (20), (35)-(37), (52)-(53)"; do
     echo "$tr" | grep '^Step ' | grep -qF -- "  $eq  " && ok "trace has the step $eq" "issue 5 trace" || bad "trace step $eq" "issue 5 trace" "missing"
 done
-nchk=$(echo "$tr" | grep -c '^  check: ')
-[ "$nchk" -ge 10 ] && ok "trace has $nchk one-line checks" "issue 5 trace" || bad "trace checks" "issue 5 trace" "$nchk"
+# trace: each computational check against a bound set here (not by the
+# trace), for all 8 cases; the validity indicators (resonance distance, the
+# change of A_p, the error against the numerics) depend on the case and are
+# asserted where the paper's claim is sharp (case 1), else left as notes
+for k in 1 2 3 4 5 6 7 8; do
+    "$S" trace cases/case$k.ini 2>/dev/null > "$T/tr$k.txt"
+    "$PY" - "$T/tr$k.txt" "$k" <<'PYEOF'
+import re, sys
+path, case = sys.argv[1], int(sys.argv[2])
+# check-name fragment -> bound on |value| (the source of each bound in the comment)
+bounds = [
+    ("average gravitational moment at psi0", 1e-12),     # psi0 solves (17): round-off
+    ("(symmetry)", 1e-12),                               # C12 = (eps eps_l/2) C21 identically
+    ("from the Jacobian of the exact (12)-(13)", 1e-6),  # forward differences, h ~ 1e-8
+    ("the exact (13) at rest", 1e-10),                   # (30)-(31) are exact at rest
+    ("the same for (12), the dropped", 1e-10),
+    ("|det(K - w^2 M)|", 1e-12),                         # omega_p, omega_v roots of (41)
+    ("largest relative residual of the forced systems", 1e-12),
+    ("largest difference of (40) at theta = 0", 1e-12),  # (48): (40) meets the initial state
+    ("A'*_p, A'*_v", 1e-12),                             # the paper: they vanish after the slew
+    ("exact equilibrium of (14)-(15)", 1e-6),            # second order in the small terms
+]
+sharp = {1: [("largest error of (51) against the numerical solution", 1.5e-3)]}  # cli_more compare bound
+seen = set()
+for line in open(path, encoding="utf-8"):
+    m = re.match(r"^  check: (.*): (\S+)$", line.rstrip("\n"))
+    if not m:
+        continue
+    name, val = m.group(1), float(m.group(2))
+    hit = [b for b in bounds + sharp.get(case, []) if b[0] in name]
+    if not hit:
+        print(f"NOTE trace case {case}: {name}: {val:g} (a case-dependent indicator, no bound)")
+        continue
+    frag, bound = hit[0]
+    seen.add(frag)
+    ok = abs(val) < bound
+    print(f"{'PASS' if ok else 'FAIL'} trace case {case}: {name}: observed {val:g} {'<' if ok else '>='} bound {bound:g} [trace check]")
+for frag, bound in bounds + sharp.get(case, []):
+    if frag not in seen:
+        print(f"FAIL trace case {case}: no check '{frag}' in the trace [trace check]")
+PYEOF
+done
 "$S" trace cases/case1.ini --format tex | grep -q '\\paragraph{Step 1' && ok "trace --format tex" "report section 3" || bad "trace tex" "report" "no paragraph"
 # warnings: Case 8 is near resonance (and warned on stderr, exit 0); Case 1 is not
 "$S" solve cases/case8.ini >/dev/null 2>"$T/w"; rc=$?
@@ -50,6 +90,8 @@ p=$(echo "$row" | cut -f3); q=$("$S" compare cases/case1.ini --points 401 --form
 if command -v script >/dev/null; then
     prog=$(script -qec "$S sweep cases/case1.ini --vary r_v=60:70:20 -o $T/pp.tsv" /dev/null | tr '\r' '\n' | grep -c 'sweep: 20/20 points')
     [ "$prog" -ge 1 ] && ok "sweep progress line on a terminal" "issue 5" || bad "sweep progress" "issue 5" "none"
+else
+    echo "NOTE: script(1) (util-linux) is not installed: the progress line on a terminal is not tested"
 fi
 "$S" sweep cases/case1.ini --vary r_v=60:70:20 -o "$T/pp.tsv" 2>"$T/pe"; [ ! -s "$T/pe" ] && ok "no progress line when stderr is not a terminal" "issue 5" || bad "sweep progress off a terminal" "issue 5" "$(head -c 80 "$T/pe")"
 "$S" sweep --help | grep -q "usage: slewvop sweep" && ok "sweep --help" "brief" || bad "sweep --help" "brief" "none"

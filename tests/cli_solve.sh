@@ -11,7 +11,9 @@ want='ψ = -0.0084 + (0.0291θ + 0.0639) sin(1.4678θ + 2.9826)'
 echo "$out" | grep -qF -- "$want" && ok "solve case1 paper format: constant, p mode" "Section 6 layout; U1 for the slope" || bad "solve case1 paper format" "Section 6" "$(echo "$out" | sed -n 6p)"
 echo "$out" | grep -qF -- '- 0.1138 sin(3.0006θ) + 0.0109 sin(36.0068θ) + 0.0175 sin(3.0006θ - 0.0823)' && ok "solve case1 forced terms as printed" "Case 1 printed" || bad "solve case1 forced terms" "Case 1 printed" "not found"
 echo "$out" | grep -qF -- 'ψ = -0.0798 + 0.0190 sin(1.4431θ' && ok "solve case1 after slew: -0.0798 + 0.0190 sin(1.4431θ" "Case 1 printed" || bad "solve case1 after" "Case 1 printed" "not found"
-"$S" solve cases/case1.ini --ascii | LC_ALL=C grep -q '[^ -~]' && bad "--ascii is plain ASCII" "issue 3 interface" "non-ASCII byte" || ok "--ascii is plain ASCII" "issue 3 interface"
+"$S" solve cases/case1.ini --ascii > "$T/ascii.txt" 2>/dev/null; rc=$?
+if [ $rc = 0 ] && [ -s "$T/ascii.txt" ] && ! LC_ALL=C grep -q '[^ -~]' "$T/ascii.txt"; then ok "--ascii is plain ASCII" "issue 3 interface"
+else bad "--ascii is plain ASCII" "issue 3 interface" "rc=$rc, $(wc -c <"$T/ascii.txt") bytes, or a non-ASCII byte"; fi
 "$S" solve cases/case1.ini --ascii | grep -qF 'psi = -0.0084 + (0.0291*theta + 0.0639) sin(1.4678*theta + 2.9826)' && ok "--ascii spelling" "issue 3 interface" || bad "--ascii spelling" "issue 3" "$("$S" solve cases/case1.ini --ascii | sed -n 6p)"
 for k in 1 2 3 4 5 6 7 8; do
     "$S" solve cases/case$k.ini --format json > "$T/s.json" || { bad "solve case$k json" "issue 3" "exit $?"; continue; }

@@ -139,7 +139,9 @@ int main(void)
         snprintf(name, sizeof name, "case%d: linearising (14)-(15) at (psi0*, 0) gives C13*, C14*, C23*, C24*", k);
         check_below(name, lw, 1e-7, "paper-notes invariant, (36)-(37)");
         double pe, ue;
-        sv_eom_equilibrium(&MM, S.a.lin.psi0, 0, &pe, &ue, &e);
+        int erc = sv_eom_equilibrium(&MM, S.a.lin.psi0, 0, &pe, &ue, &e);
+        snprintf(name, sizeof name, "case%d: exact equilibrium of (14)-(15) found", k);
+        check_int(name, erc, 0, "GSL root finder");
         snprintf(name, sizeof name, "case%d: exact equilibrium psi = psi0* + A13*", k);
         check_abs(name, pe, S.a.lin.psi0 + S.a.A13, 1e-5, "(53) first order");
         snprintf(name, sizeof name, "case%d: exact equilibrium u = A23*", k);
@@ -157,7 +159,9 @@ int main(void)
         for (int j = 0; j < NP; j++)
             t[j] = M_PI / 6 * j / (NP - 1);
         sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-11, .max_steps = 0};
-        sv_integrate(&C, &o, t, NP, yn, NULL, &e);
+        int irc = sv_integrate(&C, &o, t, NP, yn, NULL, &e);
+        snprintf(name, sizeof name, "case%d: integration over 1/12 orbit succeeds", k);
+        check_true(name, irc == 0, "setup of the comparison", irc ? e.msg : "ok");
         double mx[2][2] = {{0, 0}, {0, 0}}, rms[2] = {0, 0}, lmx[2] = {0, 0}, lmxa = 0;
         int nd = 0;
         for (int j = 0; j < NP; j++) {

@@ -59,7 +59,10 @@ int main(void)
     const char *files[] = {"cases/case1.ini", "cases/case3.ini", "cases/case6.ini", "cases/case7.ini"};
     for (int f = 0; f < 4; f++) {
         sv_case c;
-        sv_case_read(files[f], SV_RAD_EXACT, &c, &e);
+        if (sv_case_read(files[f], SV_RAD_EXACT, &c, &e)) {
+            check_true(files[f], 0, "setup: read the case", e.msg);
+            continue;
+        }
         sv_model m;
         sv_model_init(&m, &c);
         double worst = 0, asym = 0;
@@ -84,9 +87,9 @@ int main(void)
         double pe, ue;
         int rc = sv_eom_equilibrium(&m, 0, 0, &pe, &ue, &e);
         double y[4] = {pe, 0, ue, 0}, acc[2] = {1, 1};
-        sv_eom_after(&m, y, acc);
+        int arc = sv_eom_after(&m, y, acc);
         snprintf(name, sizeof name, "%s: equilibrium has zero acceleration", files[f]);
-        check_below(name, rc == 0 ? fabs(acc[0]) + fabs(acc[1]) : 1, 1e-11, "(14)-(15) static");
+        check_below(name, rc == 0 && arc == 0 ? fabs(acc[0]) + fabs(acc[1]) : 1, 1e-11, "(14)-(15) static");
     }
     return check_done("test_eom");
 }

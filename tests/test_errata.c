@@ -69,13 +69,17 @@ static void u1_case(int k, double printed_slope, double printed_freq)
     sv_error e;
     char p[64], name[200];
     snprintf(p, sizeof p, "cases/case%d.ini", k);
-    sv_case_read(p, SV_RAD_PAPER, &c, &e);
-    sv_solve(&c, NULL, &U1S, &e);
+    if (sv_case_read(p, SV_RAD_PAPER, &c, &e) || sv_solve(&c, NULL, &U1S, &e)) {
+        check_true(p, 0, "setup: read and solve the case", e.msg);
+        return;
+    }
     double y[4] = {U1S.d.A_p0, U1S.d.gamma_p0, U1S.d.A_v0, U1S.d.gamma_v0}, t = 0;
     gsl_odeiv2_system sys = {rhs47, NULL, 4, NULL};
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-12, 1e-12);
-    gsl_odeiv2_driver_apply(d, &t, c.dtheta, y);
+    int st = gsl_odeiv2_driver_apply(d, &t, c.dtheta, y);
     gsl_odeiv2_driver_free(d);
+    snprintf(name, sizeof name, "case%d: (47) integrated over the slew", k);
+    check_int(name, st, GSL_SUCCESS, "gsl_odeiv2_driver_apply");
     double slope = (y[0] - U1S.d.A_p0) / c.dtheta;
     /* and the numerics side with (50): the closed form with the printed rate
        A'_p and frequency omega_p + gamma'_p fits the exact solution worse */
@@ -88,7 +92,8 @@ static void u1_case(int k, double printed_slope, double printed_freq)
     for (int j = 0; j < NP; j++)
         th[j] = c.dtheta * j / (NP - 1);
     sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-11, .max_steps = 0};
-    sv_integrate(&c, &o, th, NP, yn, NULL, &e);
+    snprintf(name, sizeof name, "case%d: the numerical solution over the slew", k);
+    check_rc(name, sv_integrate(&c, &o, th, NP, yn, NULL, &e), e.msg);
     double m_ours = 0, m_printed = 0;
     for (int j = 0; j < NP; j++) {
         double a[4], b[4];
@@ -158,7 +163,7 @@ int main(void)
     check_true("E11 alpha_v as printed in (43) does not", fabs(av_alt + 0.0003) > 0.001, "(43) printed", "printed (43) rejected");
     char msg[128];
     snprintf(msg, sizeof msg, "printed (43) gives %.5f", av_alt);
-    check_true("E11 evidence", 1, "(43)", msg);
+    printf("NOTE E11 evidence: %s\n", msg);
 
     /* E13: (50) gamma'_v is the average of (47) (no stray "+ alpha_v C22") */
     GS = &S1;
@@ -226,7 +231,7 @@ int main(void)
             }
             double wv = M_PI * (n - 1) / (last - first);
             snprintf(msg, sizeof msg, "measured %.4f from %d zero crossings", wv, n);
-            check_true("U2 evidence", 1, "numerical solution", msg);
+            printf("NOTE U2 evidence: %s\n", msg);
             check_abs("U2 numerical vibration frequency = omega_v* of (42)", wv, S1.a.lin.omega_v + S1.a.dgamma_v, 0.01, "(42) and zero crossings");
             check_true("U2 printed 66.0603 is not it", fabs(wv - 66.0603) > 0.04, "Case 1 printed", "printed frequency 0.094% high");
         }

@@ -1,14 +1,15 @@
 /* test_fuzz_replay -- replays the fuzz corpora (seeds and every crash found,
  * kept as regression files) through both targets; built and run under
- * ASan/UBSan by `make test`.  One PASS line per file: the target returned
- * (a crash or sanitizer report fails the program). */
+ * ASan/UBSan by `make test`.  One PASS line per file: it was read whole and
+ * the target returned 0 (a crash or sanitizer report fails the program);
+ * a seed corpus that is empty fails (the crash folder may be empty). */
 #define _POSIX_C_SOURCE 200809L
 #include "check.h"
 #include "fuzz/targets.c"
 #include <dirent.h>
 #include <stdio.h>
 
-static void replay(const char *dir, int (*fn)(const uint8_t *, size_t), const char *tag)
+static void replay(const char *dir, int (*fn)(const uint8_t *, size_t), const char *tag, int need_files)
 {
     DIR *d = opendir(dir);
     if (!d) {
@@ -36,21 +37,27 @@ static void replay(const char *dir, int (*fn)(const uint8_t *, size_t), const ch
         FILE *f = fopen(path, "rb");
         static uint8_t buf[1 << 20];
         size_t len = f ? fread(buf, 1, sizeof buf, f) : 0;
+        int read_ok = f && !ferror(f) && feof(f);
         if (f)
             fclose(f);
-        fn(buf, len);
+        int rc = read_ok ? fn(buf, len) : -1;
         char label[1200];
         snprintf(label, sizeof label, "%s replays %s", tag, path);
-        check_true(label, 1, "fuzz corpus replay", "no crash, no sanitizer report");
+        check_true(label, read_ok && rc == 0, "fuzz corpus replay",
+                   read_ok ? "read whole; target returned 0, no crash, no sanitizer report" : "cannot read the file whole");
         free(names[i]);
     }
+    if (need_files)
+        check_true(tag, n > 0, "fuzz seed corpus", n > 0 ? "not empty" : "no file in the seed corpus");
+    else if (n == 0)
+        printf("NOTE %s: no file in %s\n", tag, dir);
 }
 
 int main(void)
 {
-    replay("tests/fuzz/case", sv_fuzz_case, "case reader");
-    replay("tests/fuzz/crashes", sv_fuzz_case, "case reader");
-    replay("tests/fuzz/printed", sv_fuzz_printed, "printed parser");
-    replay("tests/fuzz/crashes", sv_fuzz_printed, "printed parser");
+    replay("tests/fuzz/case", sv_fuzz_case, "case reader", 1);
+    replay("tests/fuzz/crashes", sv_fuzz_case, "case reader", 0);
+    replay("tests/fuzz/printed", sv_fuzz_printed, "printed parser", 1);
+    replay("tests/fuzz/crashes", sv_fuzz_printed, "printed parser", 0);
     return check_done("test_fuzz_replay");
 }

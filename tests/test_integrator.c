@@ -38,16 +38,17 @@ int main(void)
     /* convergence: a tolerance sweep shrinks the error of the state at the end
        of the orbit against a tight reference (no intermediate output points,
        so the step size is the controller's own) */
-    sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e);
+    check_rc("read case1", sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e), e.msg);
     {
         double te[2] = {0, 2 * M_PI}, yr[2][4], ye[2][4];
         sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-14, .max_steps = 0};
-        sv_integrate(&c, &o, te, 2, yr, NULL, &e);
+        check_rc("case1 reference at tol 1e-14", sv_integrate(&c, &o, te, 2, yr, NULL, &e), e.msg);
         double prev = 1;
         const double tols[] = {1e-6, 1e-8, 1e-10, 1e-12};
         for (int i = 0; i < 4; i++) {
             o.tol = tols[i];
-            sv_integrate(&c, &o, te, 2, ye, NULL, &e);
+            snprintf(name, sizeof name, "case1 integrates at tol %.0e", tols[i]);
+            check_rc(name, sv_integrate(&c, &o, te, 2, ye, NULL, &e), e.msg);
             double d = fmax(fabs(ye[1][0] - yr[1][0]), fabs(ye[1][2] - yr[1][2]));
             snprintf(name, sizeof name, "case1 convergence tol %.0e: end-of-orbit error below the looser tolerance's", tols[i]);
             check_below(name, d, prev, "convergence study");
@@ -62,7 +63,8 @@ int main(void)
     for (int k = 1; k <= 8; k++) {
         char path[64];
         snprintf(path, sizeof path, "cases/case%d.ini", k);
-        sv_case_read(path, SV_RAD_PAPER, &c, &e);
+        if (check_rc(path, sv_case_read(path, SV_RAD_PAPER, &c, &e), e.msg))
+            continue;
         for (int orbit = 0; orbit <= (k <= 4); orbit++) {
             double end = orbit ? 2 * M_PI : M_PI / 6;
             run(&c, "rkck", 1e-13, end, ref, t);
@@ -97,12 +99,14 @@ int main(void)
             const double h = 1e-7;
             double tc[3] = {c.dtheta - h, c.dtheta, c.dtheta + h}, yc[3][4];
             sv_integ_opts o = {.stepper = "rk8pd", .tol = 1e-13, .max_steps = 0};
-            sv_integrate(&c, &o, tc, 3, yc, NULL, &e);
+            snprintf(name, sizeof name, "case%d integrates across Dtheta", k);
+            check_rc(name, sv_integrate(&c, &o, tc, 3, yc, NULL, &e), e.msg);
             sv_model mm;
             sv_model_init(&mm, &c);
             double aL[2], aR[2];
-            sv_eom_slew(&mm, c.dtheta * (1 - 1e-15), yc[1], aL);
-            sv_eom_after(&mm, yc[1], aR);
+            snprintf(name, sizeof name, "case%d: (12)-(13) and (14)-(15) evaluate at Dtheta", k);
+            check_true(name, sv_eom_slew(&mm, c.dtheta * (1 - 1e-15), yc[1], aL) == 0 && sv_eom_after(&mm, yc[1], aR) == 0,
+                       "return values", "mass matrices regular");
             double d[4] = {yc[1][1], aR[0], yc[1][3], aR[1]}, jump = 0;
             for (int i = 0; i < 4; i++) {
                 double left = (yc[1][i] - yc[0][i]) / h, right = (yc[2][i] - yc[1][i]) / h;
