@@ -47,16 +47,17 @@ static void coefficients(const sv_case *c, const sv_consts *K, int after, int de
     L->psi0 = 0.5 * atan2(-num, den);
     double A, B;
     sv_slew_phase_means(c, after, L->psi0, &A, &B);
-    /* (22) / (35) */
+    /* (22) / (35); the mass matrix takes beta1 as K->beta1_mass (params.h) */
+    const double bm = K->beta1_mass;
     L->C11 = c->J03 + e * e3 * el * el + k * (1 + el * av.c);
     if (derived) {
-        L->C21 = b1 * av.c / (1 + e) + el * e4;
+        L->C21 = bm * av.c / (1 + e) + el * e4;
         L->C12 = e * el / 2 * L->C21;
     } else {
-        L->C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
-        L->C21 = b1 / (1 + e) + el * (b2 - k * b1);
+        L->C12 = e * el / 2 * (el * b2 + bm * (1 - e * el) / (1 + e));
+        L->C21 = bm / (1 + e) + el * (b2 - k * bm);
     }
-    L->C22 = 0.5 * el * (1 - k * b1 * b1);
+    L->C22 = 0.5 * el * (1 - k * bm * bm);
     /* (27) / (36)-(37) */
     L->C13 = 3 * ((dJ + k) * cos(2 * L->psi0) + k * el * A + e * el * el * e3 * B);
     L->C14 = 1.5 * (k * el * b1 * A + e * el * el * e4 * B);
@@ -569,7 +570,12 @@ int sv_solve(const sv_case *c, const sv_solve_opts *o, sv_solution *s, sv_error 
     if (sv_slew_averages(s, sv_fg_during, s->d.F, s->d.G, err))                       /* (49) */
         return -1;
     sv_rates(&d->lin, d->F, d->G, d->A_p0, d->A_v0, &d->dA_p, &d->dgamma_p, &d->dA_v, &d->dgamma_v); /* (50) */
+    return sv_solve_after(s, err);
+}
 
+int sv_solve_after(sv_solution *s, sv_error *err)
+{
+    const sv_case *c = &s->c;
     /* the state of (51) at theta = Dtheta starts (52) */
     double st[4], stl[4];
     sv_handover_state(s, st);

@@ -97,6 +97,9 @@ int sv_solve_consts(const sv_case *c, sv_eom_kind model, sv_consts *k, sv_error 
 /* Returns 0 if every coefficient of s is finite, else -1 with err naming the
    phase; sv_solve ends with it, so a solved s is always finite. */
 int sv_solution_check_finite(const sv_solution *s, sv_error *err);
+/* The after-slew part of sv_solve (s->a, s->a_lin) again, from the rates now
+   in s->d (check --with-printed-rates puts the printed ones there). */
+int sv_solve_after(sv_solution *s, sv_error *err);
 
 /* Closed form (51) for theta <= Dtheta, (52) after: y = psi, psi', u, u'. */
 void sv_closed_form(const sv_solution *s, double theta, double y[4]);

@@ -102,6 +102,7 @@ static void add_row(sv_check_result *o, const sv_ledger *L, const char *tag, con
     r->printed = pn->v;
     r->decimals = pn->decimals;
     r->line = line;
+    r->raw = computed;
     if (sv_name_is_phase(name) && pn->present)
         computed = pn->v + remainder(computed - pn->v, 2 * M_PI);
     r->computed = computed;
@@ -253,6 +254,7 @@ int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, cons
         sv_check_result_free(o);
         return sv_fail(err, NULL, 0, NULL, "out of memory for the check table");
     }
+    sv_check_recount(o);
     return 0;
 }
 
@@ -260,4 +262,43 @@ void sv_check_result_free(sv_check_result *r)
 {
     free(r->row);
     memset(r, 0, sizeof *r);
+}
+
+void sv_check_recount(sv_check_result *o)
+{
+    o->nmatch = o->nexplained = o->nunexplained = 0;
+    o->ninputs = o->ninputs_match = o->ncomputed = o->ncomputed_match = 0;
+    for (int i = 0; i < o->n; i++) {
+        const sv_check_row *r = &o->row[i];
+        int m = strcmp(r->verdict, "match") == 0;
+        o->nmatch += m;
+        o->nunexplained += strcmp(r->verdict, "UNEXPLAINED") == 0;
+        o->nexplained += !m && strcmp(r->verdict, "UNEXPLAINED") != 0;
+        if (!gsl_finite(r->printed))
+            continue; /* an omitted term: no printed number */
+        if (strncmp(r->name, "header.", 7) == 0) {
+            o->ninputs++;
+            o->ninputs_match += m;
+            continue;
+        }
+        if (!gsl_finite(r->raw)) { /* not identified: a number of its own, no match */
+            o->ncomputed++;
+            continue;
+        }
+        /* the first printing of its quantity counts it; all printings decide */
+        int first = 1, all = 1;
+        for (int j = 0; j < o->n; j++) {
+            const sv_check_row *q = &o->row[j];
+            if (!gsl_finite(q->printed) || q->raw != r->raw ||
+                strncmp(q->name, "header.", 7) == 0)
+                continue;
+            if (j < i)
+                first = 0;
+            all = all && strcmp(q->verdict, "match") == 0;
+        }
+        if (first) {
+            o->ncomputed++;
+            o->ncomputed_match += all;
+        }
+    }
 }

@@ -38,8 +38,11 @@ typedef struct {
     int decimals;
     double computed;   /* phases: shifted by a multiple of 2 pi toward printed */
     double units;      /* (computed - printed) / 10^-decimals */
+    double raw;        /* computed before the 2 pi shift (identifies the quantity) */
     char verdict[16];
     int line;
+    int has_range;     /* check --with-printed-rates: the propagated interval */
+    double lo, hi;
 } sv_check_row;
 
 /* Every number of the printed file gets a row (no fixed limit). */
@@ -48,6 +51,12 @@ typedef struct {
     sv_check_row *row; /* n rows, malloc'ed: sv_check_result_free */
     int nmatch, nexplained, nunexplained;
     int oom;
+    /* The honest count: printed inputs (the case header) and the computed
+     * numbers each counted once -- printed rows naming the same computed
+     * quantity (e.g. A'_p in both the psi and the u line, or
+     * omega4 = omega6 = Dalpha/Dtheta) are one number, which matches when
+     * every printing of it matches.  Omitted terms are not printed numbers. */
+    int ninputs, ninputs_match, ncomputed, ncomputed_match;
 } sv_check_result;
 
 int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err);
@@ -58,5 +67,9 @@ int sv_ledger_read(const char *path, sv_ledger *L, sv_error *err);
 int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, const char *tag,
              sv_check_result *out, sv_error *err);
 void sv_check_result_free(sv_check_result *r);
+
+/* Recount the fields above and nmatch/nexplained/nunexplained from the
+   verdicts (after a verdict was changed, e.g. by --with-printed-rates). */
+void sv_check_recount(sv_check_result *out);
 
 #endif

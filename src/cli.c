@@ -20,6 +20,8 @@
 #include "validity.h"
 #include "printed.h"
 #include "sweep.h"
+#include "scan.h"
+#include "inherit.h"
 #include "printer.h"
 #include "results.h"
 #include "integrator.h"
@@ -63,6 +65,10 @@ typedef struct {
     long modes;         /* --modes (0: not given, one mode) */
     sv_form form;
     int handover_exact;
+    sv_consts_set consts;                 /* --constants (default printed) */
+    const char *scan[SV_SCAN_MAXKEYS];    /* check --scan */
+    int nscan;
+    int printed_rates;                    /* check --with-printed-rates */
 } opts;
 
 /* ---- errors: one printer ---- */
@@ -199,6 +205,13 @@ static const char help_solve[] =
     "                  (40) and read off without the gyroscopically forced\n"
     "                  velocity (see src/improved.h).  Also for analytic,\n"
     "                  compare, trace, sweep.\n"
+    "  --constants printed|authors\n"
+    "                  the constants of Section 3: as printed (default; beta1 =\n"
+    "                  0.7830, beta2 = 0.5688) or what the evidence says the\n"
+    "                  authors' program used (errata row A1): beta1 = 0.7930 (a\n"
+    "                  one-digit slip), beta2 = int xi Psi1 from the printed\n"
+    "                  lambda1, sigma1 (0.568822).  Also for analytic, check,\n"
+    "                  compare, trace, sweep (the exact equations too).\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
 static const char help_analytic[] =
@@ -210,10 +223,13 @@ static const char help_analytic[] =
     "theta-derivatives of the closed form).  --linear evaluates the linear\n"
     "solution (40) instead (no variation-of-parameters corrections).\n"
     "  --form paper|improved  which closed form (see solve --help; default paper)\n"
-    "  --to, --points, --radians, -o  as for integrate\n";
+    "  --to, --points, --radians, -o  as for integrate\n"
+    "  --constants, --start, --model  as for solve\n";
 
 static const char help_check[] =
     "usage: slewvop check CASE.ini PRINTED [--radians paper|exact] [--ledger FILE]\n"
+    "         [--constants printed|authors] [--start velocity|derivative]\n"
+    "         [--with-printed-rates] [--scan KEY=FROM:TO:N ...] [--format tsv|json]\n"
     "         [-o FILE]\n"
     "\n"
     "Reads the paper's printed expressions for a case (e.g. paper/case1.printed),\n"
@@ -222,7 +238,34 @@ static const char help_check[] =
     "digit, verdict: 'match' (within half a unit; phases modulo 2 pi), the id of\n"
     "the errata-ledger row that explains it, or UNEXPLAINED.  The ledger is\n"
     "errata.tsv beside PRINTED unless --ledger names another.  Exit status 1 if\n"
-    "any number is UNEXPLAINED.\n";
+    "any number is UNEXPLAINED.  The '# count' line is the honest count: the\n"
+    "printed inputs (case header), and the computed numbers each counted once (a\n"
+    "number printed in both the psi and the u line, or in two terms, is one; it\n"
+    "matches when every printing does).\n"
+    "\n"
+    "  --constants S         printed (default) or authors, as for solve\n"
+    "  --with-printed-rates  the after-slew terms from the state of (51) at\n"
+    "                        Delta theta with the paper's printed during-slew rates\n"
+    "                        A'_p, omega_p+gamma'_p, A'_v, omega_v+gamma'_v (each\n"
+    "                        over +- half a unit of its last digit; no printed A'_v\n"
+    "                        = 0) in place of ours: an extra column 'range' gives the\n"
+    "                        interval each after-slew number spans, and a number\n"
+    "                        that does not match but whose interval reaches its\n"
+    "                        printed value is 'U1-inherited'\n"
+    "  --scan KEY=FROM:TO:N  re-run the whole chain for N values of KEY from FROM\n"
+    "                        to TO: a case value (the keys of sweep --vary; angles\n"
+    "                        with deg or rad) or a constant of the chain: beta1\n"
+    "                        (everywhere), beta1_mass (in the mass matrix (22)/(35)\n"
+    "                        only), beta2 (everywhere).  Up to three --scan flags\n"
+    "                        scan a grid (first KEY slowest).  Prints, for every\n"
+    "                        printed number, the runs of KEY values 'lo:hi' at which\n"
+    "                        it matches ('number' rows; with several KEYs,\n"
+    "                        projections), then per grid point the matches and the\n"
+    "                        numbers matching at the base point that it breaks\n"
+    "                        ('point' rows), and a '# best' line.  Exit 0: a scan\n"
+    "                        is a report, not a verdict.  A progress line goes to\n"
+    "                        stderr on a terminal.\n"
+    "  --format tsv|json     TSV (default) or one JSON object, with \"constants\"\n";
 
 static const char help_compare[] =
     "usage: slewvop compare CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
@@ -249,7 +292,9 @@ static const char help_compare[] =
     "          error budget: what is left is the error of (52) itself).  JSON\n"
     "          gains \"handover\": {mode, psi, dpsi, u, du}, the state error of\n"
     "          the closed form's hand-over (closed form minus numerics) in both\n"
-    "          modes.\n";
+    "          modes.\n"
+    "  --constants printed|authors, --start  as for solve (the closed form and\n"
+    "                  the exact equations alike)\n";
 
 static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex]\n"
@@ -286,7 +331,8 @@ static const char help_sweep[] =
     "        points where N gives fewer than 20 per period)\n"
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n"
-    "  --form paper|improved  which closed form (see solve --help; default paper)\n";
+    "  --form paper|improved  which closed form (see solve --help; default paper)\n"
+    "  --constants printed|authors  as for solve\n";
 
 static const char help_params[] =
     "usage: slewvop params CASE.ini [--format text|json] [-o FILE]\n"
@@ -445,6 +491,23 @@ static int set_modes(opts *o, const char *val)
     return 0;
 }
 
+static int set_constants(opts *o, const char *val)
+{
+    if (sv_consts_set_parse(val, &o->consts))
+        return usage(o, "--constants: '%s' is not printed or authors", val);
+    return 0;
+}
+
+static int set_scan(opts *o, const char *val)
+{
+    if (o->nscan >= SV_SCAN_MAXKEYS)
+        return usage(o, "--scan: at most %d", SV_SCAN_MAXKEYS);
+    o->scan[o->nscan++] = val;
+    return 0;
+}
+
+static int set_printed_rates(opts *o, const char *val) { (void)val; o->printed_rates = 1; return 0; }
+
 /* The closed form is built on the first-order model: paper or derived. */
 static int closed_form_model(const opts *o)
 {
@@ -481,6 +544,9 @@ static const option options[] = {
     {"--modes", 1, set_modes},
     {"--form", 1, set_form},
     {"--handover", 1, set_handover},
+    {"--constants", 1, set_constants},
+    {"--scan", 1, set_scan},
+    {"--with-printed-rates", 0, set_printed_rates},
     {NULL, 0, NULL},
 };
 
@@ -616,7 +682,10 @@ static int alloc_grid(opts *o, double end, double **t, double (**y)[4])
 static int read_case(const opts *o, sv_case *c)
 {
     sv_error e;
-    return sv_case_read(o->pos[0], o->rad, c, &e) ? report(NULL, &e) : 0;
+    if (sv_case_read(o->pos[0], o->rad, c, &e))
+        return report(NULL, &e);
+    c->consts.set = o->consts; /* --constants: flows to the model and the coefficients */
+    return 0;
 }
 
 static void print_warnings(const char *file, const sv_solution *s)
@@ -761,12 +830,41 @@ static int cmd_check(opts *o)
         return 1;
     if (sv_ledger_read(ledger, &L, &e))
         return report(NULL, &e);
+    if (pick_format(o, "tsv", "tsv json"))
+        return 1;
+    int json = strcmp(o->format, "json") == 0;
+    sv_buf b;
+    if (o->nscan) {
+        if (o->printed_rates)
+            return usage(o, "--scan and --with-printed-rates do not combine");
+        sv_scan_axis ax[SV_SCAN_MAXKEYS];
+        for (int k = 0; k < o->nscan; k++) {
+            if (sv_scan_parse(o->scan[k], &ax[k], &e))
+                return report(NULL, &e);
+            for (int j = 0; j < k; j++)
+                if (strcmp(ax[j].v.key, ax[k].v.key) == 0)
+                    return usage(o, "--scan: '%s' given twice", ax[k].v.key);
+        }
+        char label[2100];
+        snprintf(label, sizeof label, "%s %s", o->pos[0], o->pos[1]);
+        sv_scan_job job = {&c, o->rad, {.state = o->start, .model = o->model}, &p, &L, tag, label, json,
+                           isatty(STDERR_FILENO)};
+        sv_buf_init(&b);
+        if (sv_scan(&job, ax, o->nscan, &b, &e)) {
+            sv_buf_free(&b);
+            return report(o->pos[0], &e);
+        }
+        return finish(o, &b); /* a scan is a report, not a verdict: exit 0 */
+    }
     sv_check_result res;
     if (sv_check(&s, &p, &L, tag, &res, &e))
         return report(o->pos[1], &e);
-    sv_buf b;
+    if (o->printed_rates && sv_inherit_printed_rates(&s, &res, &e)) {
+        sv_check_result_free(&res);
+        return report(o->pos[1], &e);
+    }
     sv_buf_init(&b);
-    sv_results_check(&b, o->pos[0], o->pos[1], o->rad, ledger, tag, &res);
+    sv_results_check(&b, o->pos[0], o->pos[1], o->rad, ledger, tag, &res, c.consts.set, o->printed_rates, json);
     int rc = finish(o, &b);
     if (rc == 0 && res.nunexplained)
         rc = 1;
@@ -811,7 +909,7 @@ static int cmd_compare(opts *o)
     memcpy(cmp.handover, herr, sizeof herr);
     sv_buf b;
     sv_buf_init(&b);
-    sv_results_compare(&b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp);
+    sv_results_compare(&b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp, c.consts.set);
     if (f == SV_CMP_TSV)
         sv_comparison_free(&cmp);
     return finish(o, &b);
@@ -928,17 +1026,17 @@ static int cmd_warmup(opts *o)
 static const command commands[] = {
     {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
      "integrate CASE.ini   numerical solution of (12)-(15) as TSV", help_integrate},
-    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form",
+    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form --constants",
      "solve CASE.ini       Butenin's closed form: every coefficient, paper/json/tex", help_solve},
-    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form",
+    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form --constants",
      "analytic CASE.ini    the closed form (51)/(52) evaluated, as TSV", help_analytic},
-    {"check", cmd_check, 2, "--radians --ledger -o --start",
+    {"check", cmd_check, 2, "--radians --ledger -o --start --constants --scan --format --with-printed-rates",
      "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
-    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover",
+    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover --constants",
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
-    {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form",
+    {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form --constants",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
-    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form",
+    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},

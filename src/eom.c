@@ -22,22 +22,22 @@ void sv_eom_slew_parts(const sv_model *m, double a, double da, double dda,
 {
     const sv_case *c = m->c;
     const double e = c->eps, el = c->eps_l, k = m->k.k, e3 = m->k.eps3, e4 = m->k.eps4;
-    const double b1 = m->k.beta1, b2 = m->k.beta2;
+    const double b1 = m->k.beta1, b2 = m->k.beta2, bm = m->k.beta1_mass; /* params.h */
     const double psi = y[0], dpsi = y[1], u = y[2], du = y[3];
     const double s = sin(a), co = cos(a), s2 = sin(2 * a), c2 = cos(2 * a);
     const double S2p = sin(2 * psi), C2p = cos(2 * psi);
 
     /* (12) */
     M[0][0] = c->J03 + e * e3 * el * el + k * (1 + el * co - el * b1 * u * s);
-    M[0][1] = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
+    M[0][1] = e * el / 2 * (el * b2 + bm * (1 - e * el) / (1 + e));
     R[0] = e * el * (e3 * el - (b1 * u * s - co) / (2 * (1 + e))) * dda
          - e * el / (1 + e) * (b1 * s * du + (b1 * co * u + s) * da) * (1 + dpsi + da / 2)
          + 1.5 * (c->J02 - c->J01 + k * (1 + el * co - el * b1 * u * s)
                   + e * el * el * (e3 * c2 - e4 * s2 * u)) * S2p
          + 1.5 * e * el * ((b1 * u * co + s) / (1 + e) + el * (e3 * s2 + e4 * c2 * u)) * C2p;
     /* (13) */
-    M[1][0] = b1 / (1 + e) + el * (b2 - e * b1 / (1 + e));
-    M[1][1] = el / 2 * (1 - e * b1 * b1 / (1 + e));
+    M[1][0] = bm / (1 + e) + el * (b2 - e * bm / (1 + e));
+    M[1][1] = el / 2 * (1 - e * bm * bm / (1 + e));
     R[1] = el / 2 * c->r_v * c->r_v * u + el * e4 * dda
          + b1 / (1 + e) * s * (1.5 + da + da * dpsi + 2 * dpsi + dpsi * dpsi)
          + 1.5 * (el * e4 * s2 + b1 / (1 + e) * s) * C2p
@@ -49,7 +49,7 @@ void sv_eom_after_parts(const sv_model *m, const double y[4], double M[2][2], do
 {
     const sv_case *c = m->c;
     const double e = c->eps, el = c->eps_l, k = m->k.k, e3 = m->k.eps3, e4 = m->k.eps4;
-    const double b1 = m->k.beta1, b2 = m->k.beta2;
+    const double b1 = m->k.beta1, b2 = m->k.beta2, bm = m->k.beta1_mass; /* params.h */
     const double af = sv_alpha_f(c);
     const double psi = y[0], dpsi = y[1], u = y[2], du = y[3];
     const double s = sin(af), co = cos(af), s2 = sin(2 * af), c2 = cos(2 * af);
@@ -57,15 +57,15 @@ void sv_eom_after_parts(const sv_model *m, const double y[4], double M[2][2], do
 
     /* (14) */
     M[0][0] = c->J03 + e * e3 * el * el + e / (1 + e) * (1 + el * co - el * b1 * u * s);
-    M[0][1] = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
+    M[0][1] = e * el / 2 * (el * b2 + bm * (1 - e * el) / (1 + e));
     R[0] = -e * el / (1 + e) * b1 * s * du * (1 + dpsi)
          + 1.5 * (c->J02 - c->J01 + e / (1 + e) * (1 + el * co - el * b1 * u * s)
                   + e * el * el * (e3 * c2 - e4 * s2 * u)) * S2p
          + 1.5 * e * el * ((b1 * u * co + s) / (1 + e) + el * (e3 * s2 + e4 * c2 * u)) * C2p;
     (void)k;
     /* (15) */
-    M[1][0] = b1 / (1 + e) + el * (b2 - e * b1 / (1 + e));
-    M[1][1] = el / 2 * (1 - e * b1 * b1 / (1 + e));
+    M[1][0] = bm / (1 + e) + el * (b2 - e * bm / (1 + e));
+    M[1][1] = el / 2 * (1 - e * bm * bm / (1 + e));
     R[1] = el / 2 * c->r_v * c->r_v * u
          + b1 / (1 + e) * s * (1.5 + 2 * dpsi + dpsi * dpsi)
          + 1.5 * (el * e4 * s2 + b1 / (1 + e) * s) * C2p
@@ -114,13 +114,13 @@ double sv_eom_jacobi(const sv_model *m, const double y[4])
 {
     const sv_case *c = m->c;
     const double e = c->eps, el = c->eps_l, k = m->k.k, e3 = m->k.eps3, e4 = m->k.eps4;
-    const double b1 = m->k.beta1, b2 = m->k.beta2;
+    const double b1 = m->k.beta1, b2 = m->k.beta2, bm = m->k.beta1_mass; /* params.h */
     const double af = sv_alpha_f(c);
     const double psi = y[0], dpsi = y[1], u = y[2], du = y[3];
     const double s = sin(af), co = cos(af), s2 = sin(2 * af), c2 = cos(2 * af);
     double I = c->J03 + e * e3 * el * el + k * (1 + el * co - el * b1 * u * s);
-    double C12 = e * el / 2 * (el * b2 + b1 * (1 - e * el) / (1 + e));
-    double m22 = e * el / 2 * (el / 2 * (1 - e * b1 * b1 / (1 + e)));
+    double C12 = e * el / 2 * (el * b2 + bm * (1 - e * el) / (1 + e));
+    double m22 = e * el / 2 * (el / 2 * (1 - e * bm * bm / (1 + e)));
     double P = c->J02 - c->J01 + k * (1 + el * co - el * b1 * u * s) + e * el * el * (e3 * c2 - e4 * s2 * u);
     double Q = e * el * ((b1 * u * co + s) / (1 + e) + el * (e3 * s2 + e4 * c2 * u));
     double V = -0.75 * P * cos(2 * psi) + 0.75 * Q * sin(2 * psi)

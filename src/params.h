@@ -3,7 +3,16 @@
  * Contract: an sv_case holds every value of a case file, angles already in
  * radians as used (after the --radians conversion).  sv_consts holds the
  * derived constants of Section 3: k = eps/(1+eps), eps3, eps4 (after (13)),
- * beta1, beta2 (integrals of the mode shape (2)).  Nothing here allocates. */
+ * beta1, beta2 (integrals of the mode shape (2)).  Nothing here allocates.
+ *
+ * The constants set (sv_consts_choice, a field of the case so that it flows
+ * case -> parameters -> model -> coefficients):
+ *   printed  beta1 = 0.7830, beta2 = 0.5688 as Section 3 prints them (default)
+ *   authors  what the evidence says the authors' program used (paper/errata.tsv
+ *            row A1): beta1 = 0.7930 (a one-digit slip: the printed 0.7830 =
+ *            2 sigma1/lambda1 is right) and beta2 = int_0^1 xi Psi1 from the
+ *            printed lambda1, sigma1 (0.568822).
+ * `check --scan` overrides single values (SV_GIVEN_* bits). */
 #ifndef SV_PARAMS_H
 #define SV_PARAMS_H
 
@@ -37,6 +46,17 @@ typedef enum { SV_EOM_PAPER = 0, SV_EOM_DERIVED = 1, SV_EOM_FULL = 2 } sv_eom_ki
 const char *sv_eom_kind_name(sv_eom_kind k);
 /* Returns 0 and sets *k if name is one of the three, else -1. */
 int sv_eom_kind_parse(const char *name, sv_eom_kind *k);
+typedef enum { SV_CONSTS_PRINTED = 0, SV_CONSTS_AUTHORS = 1 } sv_consts_set;
+
+#define SV_GIVEN_BETA1 1u      /* beta1 everywhere (mass matrix included) */
+#define SV_GIVEN_BETA1_MASS 2u /* beta1 in the mass matrix only */
+#define SV_GIVEN_BETA2 4u      /* beta2 everywhere */
+
+typedef struct {
+    sv_consts_set set;
+    unsigned given;                  /* SV_GIVEN_* bits: values overriding the set */
+    double beta1, beta1_mass, beta2;
+} sv_consts_choice;
 
 typedef struct {
     char title[SV_TITLE_MAX];
@@ -52,6 +72,7 @@ typedef struct {
        converted exactly from rad), for the paper-format header */
     double alpha0_deg, dalpha_deg, dtheta_deg;
     sv_physical phys; /* the physical values, when the file gave them */
+    sv_consts_choice consts; /* not in the file: --constants (and check --scan) */
 } sv_case;
 
 typedef struct {
@@ -60,6 +81,10 @@ typedef struct {
     double eps4;   /* beta2 - eps beta1/(2(1+eps)) (after (13)) */
     double beta1;  /* int_0^1 Psi1 = 0.7830       (after (13)) */
     double beta2;  /* int_0^1 xi Psi1 = 0.5688    (after (13)) */
+    double beta1_mass; /* beta1 as it enters the mass matrix: C12, C21, C22 of
+                          (22)/(35) and M of (12)-(15); = beta1 unless check
+                          --scan beta1_mass sets it apart */
+    sv_consts_set set;
 } sv_consts;
 
 /* The paper's printed values of beta1, beta2 (Section 3, after (13)). */
@@ -68,6 +93,15 @@ typedef struct {
 /* The mode-shape constants of (2). */
 #define SV_LAMBDA1 1.8751
 #define SV_SIGMA1 0.7341
+/* The authors' slip (see sv_consts_choice). */
+#define SV_BETA1_AUTHORS 0.7930
+
+/* int_0^1 xi Psi1(xi) d xi of (2) in closed form, for given lambda1, sigma1. */
+double sv_beta2_of(double lambda1, double sigma1);
+
+/* "printed" / "authors"; sv_consts_set_parse returns -1 for another word. */
+const char *sv_consts_set_name(sv_consts_set set);
+int sv_consts_set_parse(const char *word, sv_consts_set *set);
 
 void sv_consts_init(const sv_case *c, sv_consts *k);
 

@@ -215,10 +215,16 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
     jstr(b, c->title);
     if (s->opts.model != SV_EOM_PAPER) /* the default output stays as it was */
         sv_buf_printf(b, ",\n  \"model\": \"%s\"", sv_eom_kind_name(s->opts.model));
+    if (s->k.set != SV_CONSTS_PRINTED) /* the default output stays as it was */
+        sv_buf_printf(b, ",\n  \"constants\": \"%s\"", sv_consts_set_name(s->k.set));
     sv_buf_printf(b, ",\n  \"radians\": \"%s\",\n  \"inputs\": {", mode == SV_RAD_PAPER ? "paper" : "exact");
     for (int i = 0; i < SV_NCASEKEYS; i++)
         jnum(b, sv_case_keys[i].name, sv_case_key_get(c, &sv_case_keys[i]), 1);
-    jnum(b, "beta1", s->k.beta1, 1); jnum(b, "beta2", s->k.beta2, 1); jnum(b, "eps3", s->k.eps3, 1);
+    jnum(b, "beta1", s->k.beta1, 1);
+    if (s->k.beta1_mass != s->k.beta1) /* check --scan beta1_mass only */
+        jnum(b, "beta1_mass", s->k.beta1_mass, 1);
+    jnum(b, "beta2", s->k.beta2, 1);
+    jnum(b, "eps3", s->k.eps3, 1);
     jnum(b, "eps4", s->k.eps4, 0);
     sv_buf_puts(b, "},\n  \"during\": {");
     jlinear(b, &d->lin);

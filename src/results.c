@@ -3,12 +3,52 @@
 #include <gsl/gsl_math.h>
 #include <stdio.h>
 
-void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
-                      const char *ledger, const char *tag, const sv_check_result *res)
+static void check_json(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
+                       const char *tag, const sv_check_result *res, sv_consts_set consts, int printed_rates)
 {
-    sv_buf_printf(b, "# slewvop check %s %s (radians: %s; ledger %s)\n", casefile, printedfile,
-                  mode == SV_RAD_PAPER ? "paper" : "exact", ledger);
-    sv_buf_puts(b, "# name\tprinted\tcomputed\tdiff_units\tverdict\n");
+    sv_buf_printf(b, "{\"case\": \"%s\", \"printed\": \"%s\", \"radians\": \"%s\", \"constants\": \"%s\", "
+                     "\"with_printed_rates\": %s,\n \"rows\": [",
+                  casefile, printedfile, mode == SV_RAD_PAPER ? "paper" : "exact", sv_consts_set_name(consts),
+                  printed_rates ? "true" : "false");
+    for (int i = 0; i < res->n; i++) {
+        const sv_check_row *w = &res->row[i];
+        sv_buf_printf(b, "%s\n  {\"name\": \"%s\", ", i ? "," : "", w->name);
+        if (gsl_finite(w->printed))
+            sv_buf_printf(b, "\"printed\": %.*f, \"decimals\": %d, ", w->decimals, w->printed, w->decimals);
+        else
+            sv_buf_puts(b, "\"printed\": null, ");
+        if (gsl_finite(w->computed))
+            sv_buf_printf(b, "\"computed\": %.17g, ", w->computed);
+        else
+            sv_buf_puts(b, "\"computed\": null, ");
+        if (gsl_finite(w->printed) && gsl_finite(w->computed))
+            sv_buf_printf(b, "\"diff_units\": %.6g, ", w->units == 0 ? 0.0 : w->units);
+        if (w->has_range)
+            sv_buf_printf(b, "\"range\": [%.17g, %.17g], ", w->lo, w->hi);
+        sv_buf_printf(b, "\"verdict\": \"%s\"}", w->verdict);
+    }
+    sv_buf_printf(b, "],\n \"summary\": {\"tag\": \"%s\", \"numbers\": %d, \"match\": %d, \"explained\": %d, "
+                     "\"unexplained\": %d, \"inputs\": %d, \"inputs_match\": %d, \"computed\": %d, "
+                     "\"computed_match\": %d}}\n",
+                  tag, res->n, res->nmatch, res->nexplained, res->nunexplained, res->ninputs, res->ninputs_match,
+                  res->ncomputed, res->ncomputed_match);
+}
+
+void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
+                      const char *ledger, const char *tag, const sv_check_result *res, sv_consts_set consts,
+                      int printed_rates, int json)
+{
+    if (json) {
+        check_json(b, casefile, printedfile, mode, tag, res, consts, printed_rates);
+        return;
+    }
+    char extra[80] = "";
+    if (consts != SV_CONSTS_PRINTED || printed_rates)
+        snprintf(extra, sizeof extra, "constants: %s; %s", sv_consts_set_name(consts),
+                 printed_rates ? "with printed rates; " : "");
+    sv_buf_printf(b, "# slewvop check %s %s (radians: %s; %sledger %s)\n", casefile, printedfile,
+                  mode == SV_RAD_PAPER ? "paper" : "exact", extra, ledger);
+    sv_buf_printf(b, "# name\tprinted\tcomputed\tdiff_units\tverdict%s\n", printed_rates ? "\trange" : "");
     for (int i = 0; i < res->n; i++) {
         const sv_check_row *w = &res->row[i];
         if (gsl_finite(w->printed))
@@ -16,16 +56,22 @@ void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, 
         else
             sv_buf_printf(b, "%s\t-\t", w->name);
         if (!gsl_finite(w->printed) && gsl_finite(w->computed))
-            sv_buf_printf(b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
+            sv_buf_printf(b, "%.*f\t-\t%s", w->decimals + 2, w->computed, w->verdict);
         else if (gsl_finite(w->computed) && !gsl_finite(w->units))
-            sv_buf_printf(b, "%.*f\t-\t%s\n", w->decimals + 2, w->computed, w->verdict);
+            sv_buf_printf(b, "%.*f\t-\t%s", w->decimals + 2, w->computed, w->verdict);
         else if (gsl_finite(w->computed))
-            sv_buf_printf(b, "%.*f\t%.1f\t%s\n", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
+            sv_buf_printf(b, "%.*f\t%.1f\t%s", w->decimals + 2, w->computed, w->units == 0 ? 0.0 : w->units, w->verdict);
         else
-            sv_buf_printf(b, "-\t-\t%s\n", w->verdict);
+            sv_buf_printf(b, "-\t-\t%s", w->verdict);
+        if (printed_rates)
+            sv_buf_printf(b, w->has_range ? "\t%.*f:%.*f" : "\t-", w->decimals + 2, w->lo, w->decimals + 2, w->hi);
+        sv_buf_puts(b, "\n");
     }
     sv_buf_printf(b, "# summary %s: %d numbers: %d match, %d explained by the ledger, %d UNEXPLAINED\n", tag,
                   res->n, res->nmatch, res->nexplained, res->nunexplained);
+    sv_buf_printf(b, "# count %s: %d printed inputs (case header), %d match; %d computed numbers counted once "
+                     "(a number printed in both lines or in two terms is one), %d match\n",
+                  tag, res->ninputs, res->ninputs_match, res->ncomputed, res->ncomputed_match);
 }
 
 /* max_after: null (JSON) or '-' (text) when the span ends before the slew */
@@ -49,13 +95,15 @@ static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
 }
 
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
-                        long points, const sv_comparison *cmp)
+                        long points, const sv_comparison *cmp, sv_consts_set consts)
 {
     if (f == SV_CMP_JSON) {
         sv_buf_printf(b, "{\"case\": ");
         sv_buf_printf(b, "\"%s\", \"end\": %.17g, \"points\": %ld, ", casefile, end, points);
         if (cmp->model != SV_EOM_PAPER) /* the default output stays as it was */
             sv_buf_printf(b, "\"model\": \"%s\", ", sv_eom_kind_name(cmp->model));
+        if (consts != SV_CONSTS_PRINTED) /* the default output stays as it was */
+            sv_buf_printf(b, "\"constants\": \"%s\", ", sv_consts_set_name(consts));
         jstats(b, "psi", &cmp->psi, 1);
         jstats(b, "u", &cmp->u, 1);
         sv_buf_puts(b, "\"linear\": {");

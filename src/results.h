@@ -12,18 +12,23 @@
 #include "output.h"
 #include "params.h"
 
-/* check: "# slewvop check CASE PRINTED (radians: M; ledger L)", the column
-   header, one row per number (name printed computed diff_units verdict, '-'
-   for what is not finite) and the "# summary" line. */
+/* check: "# slewvop check CASE PRINTED (radians: M; [constants: S; with
+   printed rates; ]ledger L)", the column header, one row per number (name
+   printed computed diff_units verdict [range], '-' for what is not finite),
+   the "# summary" line and the "# count" line (the honest count: inputs, and
+   computed numbers counted once).  consts: named when not "printed";
+   printed_rates: the 'range' column of --with-printed-rates; json: one JSON
+   object instead (rows, summary, "constants"). */
 void sv_results_check(sv_buf *b, const char *casefile, const char *printedfile, sv_radians_mode mode,
-                      const char *ledger, const char *tag, const sv_check_result *res);
+                      const char *ledger, const char *tag, const sv_check_result *res, sv_consts_set consts,
+                      int printed_rates, int json);
 
 typedef enum { SV_CMP_TEXT, SV_CMP_JSON, SV_CMP_TSV } sv_cmp_format;
 
 /* compare: the text table, the JSON object or (when the series were kept)
    the TSV series.  name: the case title, or the case file when untitled
-   (text); casefile: the case file (JSON). */
+   (text); casefile: the case file (JSON, with "constants"). */
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
-                        long points, const sv_comparison *cmp);
+                        long points, const sv_comparison *cmp, sv_consts_set consts);
 
 #endif

@@ -54,6 +54,23 @@ int main(void)
     gsl_integration_workspace_free(w);
     check_abs("beta1 = int Psi1 (4 decimals)", b1, SV_BETA1, 5e-5, "(2) and the printed beta1 = 0.7830");
     check_abs("beta2 = int xi Psi1 (4 decimals)", b2, SV_BETA2, 5e-5, "(2) and the printed beta2 = 0.5688");
+    /* the authors' constants (--constants authors): beta2 in closed form = the quadrature */
+    check_abs("sv_beta2_of(lambda1, sigma1) = int xi Psi1 by quadrature", sv_beta2_of(SV_LAMBDA1, SV_SIGMA1), b2, 1e-12,
+              "closed-form antiderivatives vs gsl_integration_qag");
+    {
+        sv_case ca = C;
+        sv_consts ka;
+        ca.consts.set = SV_CONSTS_AUTHORS;
+        sv_consts_init(&ca, &ka);
+        check_abs("authors: beta2 = int xi Psi1", ka.beta2, b2, 1e-12, "errata A1");
+        check_abs("authors: beta1 = 0.7930 (everywhere)", ka.beta1 + ka.beta1_mass, 2 * 0.7930, 1e-15, "errata A1");
+        check_abs("authors: eps4 = beta2 - eps beta1/(2(1+eps))", ka.eps4, b2 - ca.eps * 0.7930 / (2 * (1 + ca.eps)), 1e-15,
+                  "after (13)");
+        ca.consts.given = SV_GIVEN_BETA1_MASS;
+        ca.consts.beta1_mass = 0.8;
+        sv_consts_init(&ca, &ka);
+        check_abs("scan override beta1_mass leaves beta1", ka.beta1, 0.7930, 1e-15, "check --scan beta1_mass");
+    }
 
     /* (12)-(13) with alpha = alpha_f, alpha' = alpha'' = 0 are (14)-(15) */
     const char *files[] = {"cases/case1.ini", "cases/case3.ini", "cases/case6.ini", "cases/case7.ini"};
