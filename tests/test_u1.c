@@ -18,7 +18,7 @@
  *   phase conventions  cos instead of sin for the free terms (tau + pi/2)
  * Each reading's rates are printed (the ledger quotes them); the test asserts
  * that the stated reading equals butenin.c's (two routes) and that no reading
- * reproduces the printed rates: the best matches at most 2 of the printed
+ * reproduces the printed rates: the best matches at most 1 of the printed
  * numbers.  A reading that reproduced them would fail this test, and U1 would
  * have its explanation.  Both constant sets (--constants printed, authors). */
 #include "butenin.h"
@@ -214,11 +214,11 @@ int main(void)
         char name[700];
         snprintf(name, sizeof name, "U1 reading '%s' (%s constants): A'_p, omega_p+gamma'_p, A'_v, omega_v+gamma'_v = %s; "
                  "%d of %d printed rates match", R[i].name, set ? "authors'" : "printed", line, nm, np);
-        check_true(name, nm <= 2, "U1: not the printed rates", "at most 2 match");
+        check_true(name, nm <= 1, "U1: not the printed rates", "at most 1 matches");
         if (nm > best)
             best = nm;
     }
     }
-    check_below("U1: no reading matches more than 2 of the 15 printed rates", best, 3, "ledger U1");
+    check_below("U1: no reading matches more than 1 of the 15 printed rates", best, 2, "ledger U1");
     return check_done("test_u1");
 }
