@@ -135,10 +135,6 @@ int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], con
 /* f, g of (32)-(33) at theta for a given state x = {psi~, psi~', psi~'', u,
    u'} (alpha linearised (29), alpha', alpha'' of (28)). */
 void sv_fg_at(const sv_solution *s, double theta, const double x[5], double *f, double *g);
-/* (50): the rates A'_p, gamma'_p, A'_v, gamma'_v from the averages F, G of
-   (49) (or their phase averages after the slew) and the amplitudes. */
-void sv_rates(const sv_linear *L, const double F[4], const double G[4], double Ap, double Av,
-              double *dAp, double *dgp, double *dAv, double *dgv);
 /* f, g of (32)-(33) at theta on the linear solution (40) of s->d. */
 void sv_fg_during(const sv_solution *s, double theta, double *f, double *g);
 
