@@ -211,7 +211,7 @@ int main(void)
                 nm += fabs(r[q] - P[k][q]) <= 0.5 * pow(10.0, -D[k][q]) + 1e-12;
             }
         }
-        char name[700];
+        char name[1200];
         snprintf(name, sizeof name, "U1 reading '%s' (%s constants): A'_p, omega_p+gamma'_p, A'_v, omega_v+gamma'_v = %s; "
                  "%d of %d printed rates match", R[i].name, set ? "authors'" : "printed", line, nm, np);
         check_true(name, nm <= 1, "U1: not the printed rates", "at most 1 matches");
