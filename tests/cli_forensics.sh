@@ -35,7 +35,7 @@ for c in "solve cases/case2.ini" "solve cases/case2.ini --format json" "analytic
 done
 [ "$same" = 1 ] && ok "--constants printed = default, authors differs (solve, analytic, check, compare, trace, sweep)" "issue 10 interface" || bad "--constants default" "issue 10" "see above"
 "$S" solve cases/case1.ini --format json --constants authors > "$T/s.json"
-"$S" compare cases/case1.ini --format json --points 101 --constants authors > "$T/c.json"
+"$S" compare cases/case1.ini --format json --points 101 --constants authors > "$T/c.json" 2>/dev/null
 if "$PY" - "$T/s.json" "$T/c.json" <<'PYEOF'
 import json, sys, math
 s = json.load(open(sys.argv[1])); c = json.load(open(sys.argv[2]))
