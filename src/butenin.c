@@ -535,7 +535,7 @@ int sv_solve_consts(const sv_case *c, sv_eom_kind model, sv_consts *k, sv_error 
     sv_modes m;
     if (sv_modes_init(&m, 1, err))
         return -1;
-    k->beta1 = m.beta1[0];
+    k->beta1 = k->beta1_mass = m.beta1[0]; /* the derived model's own mode integrals */
     k->beta2 = m.beta2[0];
     k->eps4 = k->beta2 - c->eps * k->beta1 / (2.0 * (1.0 + c->eps));
     return 0;
