@@ -34,12 +34,9 @@ static int parse_value(const char *name, int line, const sv_case_key *k, field *
 {
     double x;
     const char *end;
-    sv_num_status st = sv_number_scan(v, &x, &end);
-    if (st != SV_NUM_OK) {
-        char why[600];
-        sv_number_reason(st, v, why, sizeof why);
+    char why[600];
+    if (sv_number_scan_why(v, &x, &end, why, sizeof why))
         return sv_fail(err, name, line, k->name, "%s", why);
-    }
     while (*end == ' ' || *end == '\t')
         end++;
     if (k->unit == SV_UNIT_ANGLE) {

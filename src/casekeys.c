@@ -117,12 +117,16 @@ sv_num_status sv_number_parse(const char *s, double *v)
     return SV_NUM_OK;
 }
 
-void sv_number_reason(sv_num_status st, const char *text, char *why, size_t whylen)
+int sv_number_scan_why(const char *text, double *v, const char **end, char *why, size_t whylen)
 {
+    sv_num_status st = sv_number_scan(text, v, end);
+    if (st == SV_NUM_OK)
+        return 0;
     if (st == SV_NUM_HEX)
         snprintf(why, whylen, "'%s': hexadecimal numbers are not accepted", text);
     else if (st == SV_NUM_RANGE)
         snprintf(why, whylen, "'%s' is not a finite number in range", text);
     else
         snprintf(why, whylen, "'%s' is not a number", text);
+    return -1;
 }

@@ -75,9 +75,9 @@ sv_num_status sv_number_scan(const char *s, double *v, const char **end);
 /* The whole of s is one number (surrounding blanks allowed). */
 sv_num_status sv_number_parse(const char *s, double *v);
 
-/* The reason, as the case reader words it: "'TEXT' is not a number",
-   "'TEXT': hexadecimal numbers are not accepted", "'TEXT' is not a finite
-   number in range". */
-void sv_number_reason(sv_num_status st, const char *text, char *why, size_t whylen);
+/* sv_number_scan, with the reason on failure as the case reader words it
+   ("'TEXT' is not a number", "'TEXT': hexadecimal numbers are not
+   accepted", "'TEXT' is not a finite number in range") in why: 0 or -1. */
+int sv_number_scan_why(const char *s, double *v, const char **end, char *why, size_t whylen);
 
 #endif

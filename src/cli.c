@@ -368,24 +368,39 @@ static int parse_double(const char *s, double *v)
 /* A setter checks val and stores it; 0, or 1 after printing the error. */
 typedef int (*opt_setter)(opts *o, const char *val);
 
+/* val one of two words: *which = 0 or 1; else the error "OPT: 'VAL' is not
+   W0 or W1". */
+static int two_words(const opts *o, const char *opt, const char *val, const char *w0, const char *w1, int *which)
+{
+    if (strcmp(val, w0) == 0) *which = 0;
+    else if (strcmp(val, w1) == 0) *which = 1;
+    else return usage(o, "%s: '%s' is not %s or %s", opt, val, w0, w1);
+    return 0;
+}
+
+/* val an integer in [lo, hi]; else "OPT: 'VAL' is not an integer from LO
+   to HI" (hi written as hi_text). */
+static int int_in(const opts *o, const char *opt, const char *val, long lo, long hi, const char *hi_text, long *out)
+{
+    long n;
+    if (parse_long(val, &n) || n < lo || n > hi)
+        return usage(o, "%s: '%s' is not an integer from %ld to %s", opt, val, lo, hi_text);
+    *out = n;
+    return 0;
+}
+
 static int set_radians(opts *o, const char *val)
 {
-    if (strcmp(val, "paper") == 0) o->rad = SV_RAD_PAPER;
-    else if (strcmp(val, "exact") == 0) o->rad = SV_RAD_EXACT;
-    else return usage(o, "--radians: '%s' is not paper or exact", val);
+    int w = 0;
+    if (two_words(o, "--radians", val, "paper", "exact", &w))
+        return 1;
+    o->rad = w ? SV_RAD_EXACT : SV_RAD_PAPER;
     return 0;
 }
 
 static int set_to(opts *o, const char *val) { o->to = val; return 0; }
 
-static int set_points(opts *o, const char *val)
-{
-    long n;
-    if (parse_long(val, &n) || n < 2 || n > 100000000)
-        return usage(o, "--points: '%s' is not an integer from 2 to 1e8", val);
-    o->points = n;
-    return 0;
-}
+static int set_points(opts *o, const char *val) { return int_in(o, "--points", val, 2, 100000000, "1e8", &o->points); }
 
 static int set_tol(opts *o, const char *val)
 {
@@ -435,47 +450,32 @@ static int set_vary(opts *o, const char *val)
     return 0;
 }
 
-static int set_jobs(opts *o, const char *val)
-{
-    long j;
-    if (parse_long(val, &j) || j < 1 || j > 64)
-        return usage(o, "-j: '%s' is not an integer from 1 to 64", val);
-    o->jobs = j;
-    return 0;
-}
+static int set_jobs(opts *o, const char *val) { return int_in(o, "-j", val, 1, 64, "64", &o->jobs); }
 
 static int set_start(opts *o, const char *val)
 {
-    if (strcmp(val, "velocity") == 0) o->start = SV_STATE_VELOCITY;
-    else if (strcmp(val, "derivative") == 0) o->start = SV_STATE_DERIVATIVE;
-    else return usage(o, "--start: '%s' is not velocity or derivative", val);
+    int w = 0;
+    if (two_words(o, "--start", val, "velocity", "derivative", &w))
+        return 1;
+    o->start = w ? SV_STATE_DERIVATIVE : SV_STATE_VELOCITY;
     return 0;
 }
 
 static int set_form(opts *o, const char *val)
 {
-    if (strcmp(val, "paper") == 0) o->form = SV_FORM_PAPER;
-    else if (strcmp(val, "improved") == 0) o->form = SV_FORM_IMPROVED;
-    else return usage(o, "--form: '%s' is not paper or improved", val);
+    int w = 0;
+    if (two_words(o, "--form", val, "paper", "improved", &w))
+        return 1;
+    o->form = w ? SV_FORM_IMPROVED : SV_FORM_PAPER;
     return 0;
 }
 
 static int set_handover(opts *o, const char *val)
 {
-    if (strcmp(val, "closed") == 0) o->handover_exact = 0;
-    else if (strcmp(val, "exact") == 0) o->handover_exact = 1;
-    else return usage(o, "--handover: '%s' is not closed or exact", val);
-    return 0;
+    return two_words(o, "--handover", val, "closed", "exact", &o->handover_exact);
 }
 
-static int set_max_steps(opts *o, const char *val)
-{
-    long n;
-    if (parse_long(val, &n) || n < 1 || n > 1000000000)
-        return usage(o, "--max-steps: '%s' is not an integer from 1 to 1e9", val);
-    o->max_steps = n;
-    return 0;
-}
+static int set_max_steps(opts *o, const char *val) { return int_in(o, "--max-steps", val, 1, 1000000000, "1e9", &o->max_steps); }
 
 static int set_model(opts *o, const char *val)
 {
@@ -486,9 +486,9 @@ static int set_model(opts *o, const char *val)
 
 static int set_modes(opts *o, const char *val)
 {
-    if (parse_long(val, &o->modes) || o->modes < 1 || o->modes > SV_MODES_MAX)
-        return usage(o, "--modes: '%s' is not an integer from 1 to %d", val, SV_MODES_MAX);
-    return 0;
+    char hi[24];
+    snprintf(hi, sizeof hi, "%d", SV_MODES_MAX);
+    return int_in(o, "--modes", val, 1, SV_MODES_MAX, hi, &o->modes);
 }
 
 static int set_constants(opts *o, const char *val)

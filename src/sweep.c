@@ -24,12 +24,9 @@ static int parse_val(const char *s, const char *end, int angle, double *v, int *
     /* the number syntax of case files */
     double x;
     const char *e;
-    sv_num_status st = sv_number_scan(buf, &x, &e);
-    if (st != SV_NUM_OK) {
-        char why[200];
-        sv_number_reason(st, buf, why, sizeof why);
+    char why[200];
+    if (sv_number_scan_why(buf, &x, &e, why, sizeof why))
         return sv_fail(err, NULL, 0, "--vary", "'%s': %s", spec, why);
-    }
     while (*e == ' ' || *e == '\t')
         e++;
     if (angle) {

@@ -21,6 +21,7 @@ static double clk(clockid_t id)
 
 int main(void)
 {
+    sv_init();
     const char *steppers[] = {"rk8pd", "rkf45", "msadams"};
     double case1_ms = 0;
     printf("%-8s %-5s %8s %8s %8s %10s %12s\n", "stepper", "case", "steps", "failed", "rhs", "cpu_ms", "end_err");

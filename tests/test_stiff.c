@@ -47,7 +47,6 @@ static double qag_average(const sv_solution *s, int which, double *scale)
 
 int main(void)
 {
-    gsl_set_error_handler_off();
     static sv_solution s;
     sv_error e;
     const double rvs[] = {4700, 5500, 6500, 7300, 8000, 9000, 9700, 10000};
