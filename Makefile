@@ -78,7 +78,8 @@ TEXENV  := SOURCE_DATE_EPOCH=$(EPOCH) FORCE_SOURCE_DATE=1 TZ=UTC
 NORMPDF  = LC_ALL=C perl -pi -e 's/\(D:\d{14}/(D:19700101000000/g' $(1)
 
 FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $(R)/fig/validity.tex \
-          $(R)/fig/workprec.tex $(R)/fig/warmup.tex
+          $(R)/fig/workprec.tex $(R)/fig/warmup.tex $(R)/fig/modes.tex $(R)/fig/slew.tex $(R)/fig/freqs.tex \
+          $(R)/fig/spacecraft.tex
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/flips1.tex $(R)/tex/derivsummary.tex \
@@ -193,6 +194,38 @@ $(R)/data/workprec.tsv: cases/case1.ini $(SV) scripts/workprec.py
 $(R)/fig/validity.tex: $(R)/data/sweep_rv.tsv $(R)/data/sweep_el.tsv $(R)/data/marks.tsv figures/validity.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "rv='$(R)/data/sweep_rv.tsv'; el='$(R)/data/sweep_el.tsv'; marks='$(R)/data/marks.tsv'; out='$@'" figures/validity.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+# the pictures of the method (Section 5): Case 1's free modes, slew profile; all cases' frequencies
+$(R)/data/solve%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --format json -o $@ 2>/dev/null
+$(R)/data/slewspan%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --to slew --points 801 --format tsv -o $@ 2>/dev/null
+$(R)/data/modes1.tsv: $(R)/data/solve1.json $(R)/data/slewspan1.tsv scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py modal $^ > $@.tmp && mv $@.tmp $@
+$(R)/data/slewprofile1.tsv: $(R)/data/solve1.json scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py slew $< > $@.tmp && mv $@.tmp $@
+$(R)/data/freqs.tsv: $(CASES:%=$(R)/data/solve%.json) scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py freqs $(CASES:%=$(R)/data/solve%.json) > $@.tmp && mv $@.tmp $@
+$(R)/fig/modes.tex: $(R)/data/modes1.tsv figures/modes.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/modes.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/slew.tex: $(R)/data/slewprofile1.tsv figures/slew.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'; dt=10" figures/slew.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/freqs.tex: $(R)/data/freqs.tsv figures/freqs.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/freqs.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/spacecraft.tex: figures/spacecraft.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "out='$@'" figures/spacecraft.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 $(R)/data/warmup.tsv: $(SV)
 	@mkdir -p $(dir $@)

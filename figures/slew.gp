@@ -1,0 +1,22 @@
+# figures/slew.gp -- the slew profile (16), (28) of Case 1: alpha, alpha', alpha''
+# against theta, through the end of the slew.
+# Called as: gnuplot -e "data='...tsv'; out='...tex'; dt=DEG" figures/slew.gp
+# data: scripts/case_pictures.py slew (theta_deg alpha_deg dalpha ddalpha)
+set terminal cairolatex pdf size 15cm,8cm
+set output out
+set multiplot layout 3,1 margins 0.13,0.97,0.14,0.98 spacing 0,0.04
+set grid lc rgb '#dddddd'
+set arrow 1 from dt, graph 0 to dt, graph 1 nohead dt 2 lc rgb '#888888'
+set format x ''
+set ylabel '$\alpha$ (deg)'
+set ytics 10
+plot data using 1:2 with lines lw 2.5 lc rgb '#1f5fa8' notitle
+set ylabel "$\\alpha'$"
+set ytics 2
+plot data using 1:3 with lines lw 2.5 lc rgb '#1f5fa8' notitle
+set ylabel "$\\alpha''$"
+set ytics 100
+set xlabel '$\theta$ (deg); dashed: the end of the slew'
+set format x '%g'
+plot data using 1:4 with lines lw 2.5 lc rgb '#1f5fa8' notitle
+unset multiplot

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""case_pictures.py -- data for the report's pictures of the method (Section 5),
+from slewvop outputs.  Standard library only.  Subcommands (TSV to stdout):
+  modal SOLVE.json COMPARE.tsv  the numerical response split into the two free
+        modes (the forced terms of (40) removed, then the modes separated with
+        alpha_p, alpha_v) against the free terms of (51) and their envelopes
+        A(0) + A' theta: theta_deg qp_num qp_closed env_p qv_num qv_closed env_v
+  slew SOLVE.json               the slew profile (16), (28): theta_deg alpha_deg
+        dalpha ddalpha (alpha' and alpha'' in rad per rad of orbit)
+  freqs SOLVE.json...           per case the forcing frequencies omega_3..9
+        and omega_p, omega_v: case i omega_i omega_p omega_v
+"""
+import json
+import math
+import re
+import sys
+
+
+def load(path):
+    return json.load(open(path))
+
+
+def modal(solve_path, compare_path):
+    s = load(solve_path)
+    d = s['during']
+    ap, av = d['alpha_p'], d['alpha_v']
+    dt = s['inputs']['delta_theta']
+    out = ['# theta_deg qp_num qp_closed env_p qv_num qv_closed env_v']
+    for line in open(compare_path):
+        if line.startswith('#'):
+            continue
+        th, psi, _, _, u, _, _ = (float(x) for x in line.split())
+        if th > dt + 1e-12:
+            break
+        # forced part of (40) and the constant: psi total = psi0 + sum A1i sin(...)
+        fp = d['psi0'] + sum(f['A1'] * math.sin(f['omega'] * th + f['gamma']) for f in d['forcing'])
+        fu = sum(f['A2'] * math.sin(f['omega'] * th + f['gamma']) for f in d['forcing'])
+        x, y = psi - fp, u - fu
+        det = 1 - ap * av
+        qp, qv = (x - ap * y) / det, (y - av * x) / det
+        ep, ev = d['A_p0'] + d['dA_p'] * th, d['A_v0'] + d['dA_v'] * th
+        cp = ep * math.sin((d['omega_p'] + d['dgamma_p']) * th + d['gamma_p0'])
+        cv = ev * math.sin((d['omega_v'] + d['dgamma_v']) * th + d['gamma_v0'])
+        out.append('%.8g\t%.8g\t%.8g\t%.8g\t%.8g\t%.8g\t%.8g' % (th * 180 / math.pi, qp, cp, ep, qv, cv, ev))
+    return '\n'.join(out)
+
+
+def slew(solve_path):
+    s = load(solve_path)['inputs']
+    a0, da, dt = s['alpha0'], s['delta_alpha'], s['delta_theta']
+    out = ['# theta_deg alpha_deg dalpha ddalpha']
+    n = 400
+    for k in range(n + 1):
+        th = 1.5 * dt * k / n
+        if th <= dt:
+            a = a0 + da / dt * (th - dt / (2 * math.pi) * math.sin(2 * math.pi * th / dt))   # (16)
+            a1 = da / dt * (1 - math.cos(2 * math.pi * th / dt))                              # (28)
+            a2 = 2 * math.pi * da / dt ** 2 * math.sin(2 * math.pi * th / dt)
+        else:
+            a, a1, a2 = a0 + da, 0.0, 0.0
+        out.append('%.8g\t%.8g\t%.8g\t%.8g' % (th * 180 / math.pi, a * 180 / math.pi, a1, a2))
+    return '\n'.join(out)
+
+
+def freqs(paths):
+    out = ['# case i omega_i omega_p omega_v']
+    for p in paths:
+        k = re.sub(r'.*solve(\d+)\.json$', r'\1', p)
+        d = load(p)['during']
+        for f in d['forcing']:
+            if f['omega'] > 0:
+                out.append('%s\t%d\t%.8g\t%.8g\t%.8g' % (k, f['i'], f['omega'], d['omega_p'], d['omega_v']))
+    return '\n'.join(out)
+
+
+def main(argv):
+    if len(argv) < 3:
+        sys.exit(__doc__)
+    cmd, args = argv[1], argv[2:]
+    fn = {'modal': lambda: modal(args[0], args[1]), 'slew': lambda: slew(args[0]), 'freqs': lambda: freqs(args)}.get(cmd)
+    if fn is None:
+        sys.exit('case_pictures: unknown subcommand %r' % cmd)
+    sys.stdout.write(fn() + '\n')
+
+
+if __name__ == '__main__':
+    main(sys.argv)
