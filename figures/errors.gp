@@ -12,6 +12,7 @@ do for [k=1:8] {
     f = sprintf('%s/case%d.tsv', dir, k)
     set title sprintf('Case %d', k) offset 0,-0.8
     if (k >= 7) { set xlabel '$\theta$ (deg)' } else { unset xlabel }
+    if (k % 2 == 1) { set ylabel 'closed form $-$ numerical' } else { unset ylabel }
     # about four labelled tics: step from the data range
     stats f using ($3-$2) nooutput name 'P'
     stats f using ($6-$5) nooutput name 'U'
@@ -22,6 +23,6 @@ do for [k=1:8] {
     if (r/step > 6) { step = 2*base }
     set ytics step
     plot f using ($1*180/pi):($3-$2) with lines lw 1.5 lc rgb '#1f5fa8' title '$\psi$', \
-         f using ($1*180/pi):($6-$5) with lines lw 1.5 lc rgb '#27ae60' title '$u$'
+         f using ($1*180/pi):($6-$5) with lines lw 1.5 dt 2 lc rgb '#27ae60' title '$u$ (dashed)'
 }
 unset multiplot

@@ -9,6 +9,14 @@ from slewvop outputs.  Standard library only.  Subcommands (TSV to stdout):
         dalpha ddalpha (alpha' and alpha'' in rad per rad of orbit)
   freqs SOLVE.json...           per case the forcing frequencies omega_3..9
         and omega_p, omega_v: case i omega_i omega_p omega_v
+  marks MAP SOLVE.json... -- COMPARE.json...  the paper cases on a validity map
+        (MAP rv: (Delta theta, r_v) at eps_l = 3; el: (Delta theta, eps_l) at
+        r_v = 60): x y belongs label; belongs = 1 when the case's other inputs
+        are those of the map (Case 1's), label "case: its own relative error"
+        (coincident cases share one label)
+  resonance SLEWVOP CASE.ini    the resonance curves omega_i = omega_v
+        (i = 5, 8, 9) on both maps: "# rv" block dt_deg r_v5 r_v8 r_v9, then
+        "# el" block eps_l dt5 dt8 dt9 (omega_v of slewvop solve)
 """
 import json
 import math
@@ -73,11 +81,69 @@ def freqs(paths):
     return '\n'.join(out)
 
 
+def marks(kind, paths):
+    k = paths.index('--')
+    solves, compares = paths[:k], paths[k + 1:]
+    ref = load(solves[0])['inputs']
+    groups = {}
+    for sp, cp in zip(solves, compares):
+        case = re.sub(r'.*solve(\d+)\.json$', r'\1', sp)
+        i = load(sp)['inputs']
+        rel = load(cp)['psi']['relative']
+        same = all(abs(i[key] - ref[key]) < 1e-12 for key in ('alpha0', 'delta_alpha', 'psi', 'dpsi', 'u', 'du'))
+        x = i['delta_theta'] * 180 / math.pi
+        if kind == 'rv':
+            y, same = i['r_v'], same and i['length_ratio'] == ref['length_ratio']
+        else:
+            y, same = i['length_ratio'], same and i['r_v'] == ref['r_v']
+        groups.setdefault((round(x, 3), y), []).append((case, rel, same))
+    out = ['# x y belongs label k (k: the line of the label within its group)']
+    for (x, y), g in sorted(groups.items()):
+        belongs = 1 if any(b for _, _, b in g) else 0
+        for k, (c, r, _) in enumerate(g):
+            out.append('%g\t%g\t%d\t"%s: %.3f"\t%d' % (x, y, belongs, c, r, k))
+    return '\n'.join(out)
+
+
+def omega_v_of(sv, case_text, eps_l):
+    import subprocess
+    import tempfile
+    import os
+    text = re.sub(r'(?m)^length_ratio\s*=.*$', 'length_ratio = %g' % eps_l, case_text)
+    with tempfile.TemporaryDirectory() as d:
+        f = os.path.join(d, 'c.ini')
+        open(f, 'w').write(text)
+        r = subprocess.run([sv, 'solve', f, '--format', 'json'], capture_output=True, text=True, check=True)
+    return json.loads(r.stdout)['during']['omega_v']
+
+
+def resonance(sv, case):
+    text = open(case).read()
+    i = None
+    import subprocess
+    r = subprocess.run([sv, 'solve', case, '--format', 'json'], capture_output=True, text=True, check=True)
+    i = json.loads(r.stdout)['inputs']
+    da, rv0, el0 = i['delta_alpha'], i['r_v'], i['length_ratio']
+    ratio = omega_v_of(sv, text, el0) / rv0
+    num = {5: 2 * math.pi, 8: 2 * math.pi + da, 9: 2 * math.pi - da}
+    out = ['# rv: dt_deg r_v5 r_v8 r_v9 (omega_v ~ %.6g r_v at eps_l = %g)' % (ratio, el0)]
+    for k in range(41):
+        dt = (4 + 8 * k / 40) * math.pi / 180
+        out.append('%.6g\t%.6g\t%.6g\t%.6g' % (dt * 180 / math.pi, num[5] / dt / ratio, num[8] / dt / ratio, num[9] / dt / ratio))
+    out += ['', '', '# el: eps_l dt5 dt8 dt9 (deg; r_v = %g)' % rv0]
+    for k in range(19):
+        el = 1.5 + 4.5 * k / 18
+        wv = omega_v_of(sv, text, el)
+        out.append('%.6g\t%.6g\t%.6g\t%.6g' % (el, num[5] / wv * 180 / math.pi, num[8] / wv * 180 / math.pi, num[9] / wv * 180 / math.pi))
+    return '\n'.join(out)
+
+
 def main(argv):
     if len(argv) < 3:
         sys.exit(__doc__)
     cmd, args = argv[1], argv[2:]
-    fn = {'modal': lambda: modal(args[0], args[1]), 'slew': lambda: slew(args[0]), 'freqs': lambda: freqs(args)}.get(cmd)
+    fn = {'modal': lambda: modal(args[0], args[1]), 'slew': lambda: slew(args[0]), 'freqs': lambda: freqs(args),
+          'marks': lambda: marks(args[0], args[1:]), 'resonance': lambda: resonance(args[0], args[1])}.get(cmd)
     if fn is None:
         sys.exit('case_pictures: unknown subcommand %r' % cmd)
     sys.stdout.write(fn() + '\n')
