@@ -206,6 +206,12 @@ $(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
 	gnuplot -e "data='$<'; out='$@'" figures/workprec.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
 
+# report/model.tex: the printed, derived and full models compared (issue 11 section 4)
+FRAGS += $(R)/tex/models.tex
+$(R)/tex/models.tex: $(CASES:%=cases/case%.ini) $(SV) scripts/model_table.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/model_table.py $(SV) tex $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+
 report.pdf: $(REPORTTEX) $(FRAGS) $(FIGS) | deps-report
 	@mkdir -p $(R)/latex
 	$(TEXENV) latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=$(R)/latex report.tex > $(R)/latexmk.log 2>&1 \

@@ -334,6 +334,18 @@ static const char help_sweep[] =
     "  --form paper|improved  which closed form (see solve --help; default paper)\n"
     "  --constants printed|authors  as for solve\n";
 
+static const char help_frequencies[] =
+    "usage: slewvop frequencies CASE.ini [--model paper|derived|full] [--format text|json]\n"
+    "         [--radians paper|exact] [-o FILE]\n"
+    "\n"
+    "After the slew (alpha = alpha_f) the exact equations of the model are\n"
+    "autonomous: finds their static equilibrium (Newton), linearises them there\n"
+    "(the mass matrix, the stiffness by central differences) and prints the\n"
+    "two roots of det(K - w^2 M) = 0, the linear pitch and vibration\n"
+    "frequencies omega_p*, omega_v*, independent of Butenin's method; for paper\n"
+    "and derived also omega_p*, omega_v* of the closed form's C* (35)-(37),\n"
+    "which linearises at psi0* instead.\n";
+
 static const char help_params[] =
     "usage: slewvop params CASE.ini [--format text|json] [-o FILE]\n"
     "\n"
@@ -969,6 +981,32 @@ static int cmd_sweep(opts *o)
     return finish(o, &b);
 }
 
+/* ---- frequencies ---- */
+
+static int cmd_frequencies(opts *o)
+{
+    if (pick_format(o, "text", "text json"))
+        return 1;
+    sv_case c;
+    if (read_case(o, &c))
+        return 1;
+    static sv_solution s;
+    sv_error e;
+    /* the closed form of the model (derived for full) gives the start psi0* */
+    sv_solve_opts so = {.model = o->model == SV_EOM_FULL ? SV_EOM_DERIVED : o->model};
+    if (sv_solve(&c, &so, &s, &e))
+        return report(o->pos[0], &e);
+    sv_exact x;
+    sv_exact_linear lin;
+    if (sv_exact_init_model(&x, &c, o->model, &e) || sv_exact_after_linear(&x, &c, s.a.lin.psi0, &lin, &e))
+        return report(o->pos[0], &e);
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_results_frequencies(&b, strcmp(o->format, "json") == 0, o->pos[0], o->model, &lin,
+                           o->model == SV_EOM_FULL ? NULL : &s.a.lin);
+    return finish(o, &b);
+}
+
 /* ---- params ---- */
 
 static int cmd_params(opts *o)
@@ -1038,6 +1076,8 @@ static const command commands[] = {
      "trace CASE.ini       the method step by step, for teaching", help_trace},
     {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
+    {"frequencies", cmd_frequencies, 1, "--radians --model --format -o",
+     "frequencies CASE.ini after-slew linear frequencies of the exact equations", help_frequencies},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},
     {"warmup", cmd_warmup, 0, "--to --points --format -o",

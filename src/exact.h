@@ -22,8 +22,26 @@ typedef struct {
 
 /* For the model of s->opts (paper or derived); returns 0 or -1 with err. */
 int sv_exact_init(sv_exact *x, const sv_solution *s, sv_error *err);
+/* For a case and any model (paper, derived, full with one mode). */
+int sv_exact_init_model(sv_exact *x, const sv_case *c, sv_eom_kind model, sv_error *err);
 
 void sv_exact_parts(const sv_exact *x, double a, double da, double dda, const double y[4],
                     double M[2][2], double R[2]);
+
+/* The static equilibrium at fixed alpha = a (psi' = u' = 0, alpha' =
+ * alpha'' = 0) by Newton's method with a central-difference Jacobian,
+ * starting from *psi, *u; returns 0 or -1 with err. */
+int sv_exact_equilibrium(const sv_exact *x, double a, double *psi, double *u, sv_error *err);
+
+/* After the slew: the equations linearised about their exact static
+ * equilibrium at alpha_f (mass matrix there, stiffness by central
+ * differences), and the two roots of det(K - w^2 M) = 0: the after-slew
+ * linear pitch and vibration frequencies of the model, independent of the
+ * closed form.  psi_e, u_e the equilibrium (psi0* is the start guess). */
+typedef struct {
+    double psi_e, u_e, omega_p, omega_v;
+    double M[2][2], K[2][2];
+} sv_exact_linear;
+int sv_exact_after_linear(const sv_exact *x, const sv_case *c, double psi_guess, sv_exact_linear *out, sv_error *err);
 
 #endif

@@ -131,3 +131,29 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
         tstats(b, "u (40)", &cmp->lin_u);
     }
 }
+
+void sv_results_frequencies(sv_buf *b, int json, const char *casefile, sv_eom_kind model, const sv_exact_linear *x,
+                            const sv_linear *cf)
+{
+    const char *m = sv_eom_kind_name(model);
+    if (json) {
+        sv_buf_printf(b, "{\"case\": \"%s\", \"model\": \"%s\", \"psi_e\": %.17g, \"u_e\": %.17g, "
+                         "\"omega_p\": %.17g, \"omega_v\": %.17g, \"closed_form\": ",
+                      casefile, m, x->psi_e, x->u_e, x->omega_p, x->omega_v);
+        if (cf)
+            sv_buf_printf(b, "{\"psi0\": %.17g, \"omega_p\": %.17g, \"omega_v\": %.17g}}\n", cf->psi0, cf->omega_p,
+                          cf->omega_v);
+        else
+            sv_buf_puts(b, "null}\n");
+        return;
+    }
+    sv_buf_printf(b, "%s: after the slew, the %s equations linearised about their static equilibrium at alpha_f\n",
+                  casefile, m);
+    sv_buf_printf(b, "  equilibrium  psi = %.10f  u = %.10f\n", x->psi_e, x->u_e);
+    sv_buf_printf(b, "  omega_p* = %.10f  omega_v* = %.10f\n", x->omega_p, x->omega_v);
+    if (cf)
+        sv_buf_printf(b, "  closed form (C* of (35)-(37) at psi0* = %.10f): omega_p* = %.10f  omega_v* = %.10f\n",
+                      cf->psi0, cf->omega_p, cf->omega_v);
+    else
+        sv_buf_puts(b, "  closed form: none for this model (it keeps every term in u)\n");
+}

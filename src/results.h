@@ -9,6 +9,7 @@
 
 #include "checker.h"
 #include "compare.h"
+#include "exact.h"
 #include "output.h"
 #include "params.h"
 
@@ -30,5 +31,10 @@ typedef enum { SV_CMP_TEXT, SV_CMP_JSON, SV_CMP_TSV } sv_cmp_format;
    (text); casefile: the case file (JSON, with "constants"). */
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
                         long points, const sv_comparison *cmp, sv_consts_set consts);
+
+/* slewvop frequencies: the after-slew linear frequencies of the exact
+   equations of `model` (x) and, when cf is not NULL, of the closed form's C*. */
+void sv_results_frequencies(sv_buf *b, int json, const char *casefile, sv_eom_kind model, const sv_exact_linear *x,
+                            const sv_linear *cf);
 
 #endif

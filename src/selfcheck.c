@@ -89,40 +89,13 @@ double sv_mass_check(const sv_solution *s)
     return worst;
 }
 
-/* The static equilibrium of the derived model after the slew, by Newton's
-   method with a central-difference Jacobian of R at rest (alpha = alpha_f). */
-static int stated_equilibrium(const sv_exact *m, double af, double *psi, double *u, sv_error *err)
-{
-    for (int it = 0; it < 50; it++) {
-        double y[4] = {*psi, 0, *u, 0}, M[2][2], R[2], J[2][2];
-        sv_exact_parts(m, af, 0, 0, y, M, R);
-        if (fabs(R[0]) + fabs(R[1]) < 1e-14)
-            return 0;
-        for (int col = 0; col < 2; col++) {
-            double yp[4] = {*psi, 0, *u, 0}, ym[4] = {*psi, 0, *u, 0}, Rp[2], Rm[2], h = 1e-7;
-            yp[2 * col] += h;
-            ym[2 * col] -= h;
-            sv_exact_parts(m, af, 0, 0, yp, M, Rp);
-            sv_exact_parts(m, af, 0, 0, ym, M, Rm);
-            J[0][col] = (Rp[0] - Rm[0]) / (2 * h);
-            J[1][col] = (Rp[1] - Rm[1]) / (2 * h);
-        }
-        double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-        if (!(fabs(det) > 0))
-            break;
-        *psi -= (R[0] * J[1][1] - R[1] * J[0][1]) / det;
-        *u -= (J[0][0] * R[1] - J[1][0] * R[0]) / det;
-    }
-    return sv_fail(err, NULL, 0, NULL, "no static equilibrium of the derived model found near psi = %.6g", *psi);
-}
-
 int sv_equilibrium_check(const sv_solution *s, double *diff, sv_error *err)
 {
     const sv_after *a = &s->a;
     double pe = a->lin.psi0, ue = 0;
     if (s->opts.model == SV_EOM_DERIVED) {
         sv_exact m;
-        if (sv_exact_init(&m, s, err) || stated_equilibrium(&m, sv_alpha_f(&s->c), &pe, &ue, err))
+        if (sv_exact_init(&m, s, err) || sv_exact_equilibrium(&m, sv_alpha_f(&s->c), &pe, &ue, err))
             return -1;
     } else {
         sv_model m;

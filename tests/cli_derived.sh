@@ -23,3 +23,13 @@ done
   && ok "trace --model derived" "issue 11 section 3" || bad "trace derived" "issue 11" "failed"
 expect_error "solve --model full has no closed form" "solve: --model full has no closed form" solve cases/case1.ini --model full
 expect_error "check reports the paper model only" "check: unknown option '--model'" check cases/case1.ini paper/case1.printed --model derived
+# frequencies: the exact linearisation after the slew, against the closed form's C*
+for m in paper derived; do
+    "$S" frequencies cases/case1.ini --model $m --format json > "$T/f.json"
+    "$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); c=d["closed_form"]; assert d["model"]==sys.argv[2]; assert abs(d["omega_v"]/c["omega_v"]-1) < 1e-5 and abs(d["omega_p"]/c["omega_p"]-1) < 1e-3, d' "$T/f.json" $m \
+      && ok "frequencies --model $m: exact linearisation = closed form C* (omega_v 1e-5, omega_p 1e-3: psi_e vs psi0*)" "(35)-(37), independent route" \
+      || bad "frequencies $m" "(35)-(37)" "$(cat "$T/f.json")"
+done
+"$S" frequencies cases/case1.ini --model full --format json | "$PY" -c 'import json,sys; d=json.load(sys.stdin); assert d["closed_form"] is None and 65.57 < d["omega_v"] < 65.59' \
+  && ok "frequencies --model full: no closed form, omega_v* near the derived model's" "issue 11 section 4" || bad "frequencies full" "issue 11" "failed"
+"$S" frequencies --help | grep -q "usage: slewvop frequencies" && ok "frequencies --help" "brief" || bad "frequencies --help" "brief" "none"
