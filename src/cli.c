@@ -983,12 +983,16 @@ static int cmd_sweep(opts *o)
 
 /* ---- frequencies ---- */
 
+/* --format text|json (default text) and the case: 0, or 1 with the message printed */
+static int text_json_case(opts *o, sv_case *c)
+{
+    return pick_format(o, "text", "text json") || read_case(o, c);
+}
+
 static int cmd_frequencies(opts *o)
 {
-    if (pick_format(o, "text", "text json"))
-        return 1;
     sv_case c;
-    if (read_case(o, &c))
+    if (text_json_case(o, &c))
         return 1;
     static sv_solution s;
     sv_error e;
@@ -1011,10 +1015,8 @@ static int cmd_frequencies(opts *o)
 
 static int cmd_params(opts *o)
 {
-    if (pick_format(o, "text", "text json"))
-        return 1;
     sv_case c;
-    if (read_case(o, &c))
+    if (text_json_case(o, &c))
         return 1;
     sv_buf b;
     sv_buf_init(&b);

@@ -34,37 +34,11 @@ double sv_forcing_residual(const sv_solution *s, int eq)
     return worst;
 }
 
-double sv_stiffness_check(const sv_solution *s)
-{
-    const sv_case *c = &s->c;
-    sv_exact m;
-    sv_error e;
-    if (sv_exact_init(&m, s, &e))
-        return SETUP_FAILED;
-    const int N = 2000;
-    double J[2][2] = {{0, 0}, {0, 0}};
-    for (int j = 0; j < N; j++) {
-        double a = fabs(c->dalpha) > 1e-12 ? c->alpha0 + c->dalpha * (j + 0.5) / N : c->alpha0;
-        for (int col = 0; col < 2; col++) {
-            double h = 1e-6, yp[4] = {s->d.lin.psi0, 0, 0, 0}, ym[4] = {s->d.lin.psi0, 0, 0, 0};
-            yp[2 * col] += h;
-            ym[2 * col] -= h;
-            double M[2][2], Rp[2], Rm[2];
-            sv_exact_parts(&m, a, 0, 0, yp, M, Rp);
-            sv_exact_parts(&m, a, 0, 0, ym, M, Rm);
-            for (int row = 0; row < 2; row++)
-                J[row][col] += (Rp[row] - Rm[row]) / (2 * h) / N;
-        }
-    }
-    const sv_linear *L = &s->d.lin;
-    double C[2][2] = {{L->C13, L->C14}, {L->C23, L->C24}}, worst = 0;
-    for (int i = 0; i < 2; i++)
-        for (int k = 0; k < 2; k++)
-            worst = fmax(worst, fabs(J[i][k] - C[i][k]) / fabs(C[i][k]));
-    return worst;
-}
-
-double sv_mass_check(const sv_solution *s)
+/* The exact equations at rest at (psi0, 0), averaged over alpha uniform on
+ * the slew (midpoint rule, 2000 points): the mass matrix (jac = 0) or the
+ * Jacobian of R in (psi, u) by central differences (jac = 1); returns the
+ * largest relative difference from C (the closed form's 2x2 block). */
+static double slew_averaged(const sv_solution *s, int jac, const double C[2][2])
 {
     const sv_case *c = &s->c;
     sv_exact m;
@@ -75,18 +49,36 @@ double sv_mass_check(const sv_solution *s)
     double A[2][2] = {{0, 0}, {0, 0}};
     for (int j = 0; j < N; j++) {
         double a = fabs(c->dalpha) > 1e-12 ? c->alpha0 + c->dalpha * (j + 0.5) / N : c->alpha0;
-        double y[4] = {s->d.lin.psi0, 0, 0, 0}, M[2][2], R[2];
-        sv_exact_parts(&m, a, 0, 0, y, M, R);
-        for (int i = 0; i < 2; i++)
-            for (int k = 0; k < 2; k++)
-                A[i][k] += M[i][k] / N;
+        for (int col = 0; col < 2; col++) {
+            double h = jac ? 1e-6 : 0, yp[4] = {s->d.lin.psi0, 0, 0, 0}, ym[4] = {s->d.lin.psi0, 0, 0, 0};
+            yp[2 * col] += h;
+            ym[2 * col] -= h;
+            double M[2][2], Rp[2], Rm[2];
+            sv_exact_parts(&m, a, 0, 0, yp, M, Rp);
+            sv_exact_parts(&m, a, 0, 0, ym, M, Rm);
+            for (int row = 0; row < 2; row++)
+                A[row][col] += (jac ? (Rp[row] - Rm[row]) / (2 * h) : M[row][col]) / N;
+        }
     }
-    const sv_linear *L = &s->d.lin;
-    double C[2][2] = {{L->C11, L->C12}, {L->C21, L->C22}}, worst = 0;
+    double worst = 0;
     for (int i = 0; i < 2; i++)
         for (int k = 0; k < 2; k++)
             worst = fmax(worst, fabs(A[i][k] - C[i][k]) / fabs(C[i][k]));
     return worst;
+}
+
+double sv_stiffness_check(const sv_solution *s)
+{
+    const sv_linear *L = &s->d.lin;
+    const double C[2][2] = {{L->C13, L->C14}, {L->C23, L->C24}};
+    return slew_averaged(s, 1, C);
+}
+
+double sv_mass_check(const sv_solution *s)
+{
+    const sv_linear *L = &s->d.lin;
+    const double C[2][2] = {{L->C11, L->C12}, {L->C21, L->C22}};
+    return slew_averaged(s, 0, C);
 }
 
 int sv_equilibrium_check(const sv_solution *s, double *diff, sv_error *err)

@@ -1,6 +1,7 @@
 /* test_caseini -- the case reader: the 8 case files, the --radians rule,
  * and every kind of bad input naming file, line, key and reason. */
 #include "caseini.h"
+#include "case_edit.h"
 #include "check.h"
 #include <stdlib.h>
 
@@ -9,21 +10,9 @@ static const char *good =
     "J01 = 0.1\nJ02 = 0.5\nJ03 = 0.6\n[slew]\nalpha0 = 0 deg\ndelta_alpha = 30 deg\n"
     "delta_theta = 10 deg\n[initial]\npsi = 0 rad\ndpsi = 0\nu = 0\ndu = 0\n";
 
-/* Replace the first occurrence of `from` in good by `to` and parse; the
- * message must contain `want`. */
 static void bad(const char *label, const char *from, const char *to, const char *want)
 {
-    char text[4096];
-    const char *p = strstr(good, from);
-    if (!p) { check_true(label, 0, "test setup", "pattern not found"); return; }
-    size_t n = (size_t)(p - good);
-    snprintf(text, sizeof text, "%.*s%s%s", (int)n, good, to, p + strlen(from));
-    sv_case c;
-    sv_error e;
-    e.msg[0] = '\0';
-    int rc = sv_case_parse("x.ini", text, strlen(text), SV_RAD_PAPER, &c, &e);
-    int ok = rc != 0 && strstr(e.msg, want) != NULL;
-    check_report(ok, label, "case reader contract", "rc %d, message '%s', want '%s'", rc, e.msg, want);
+    expect_bad(good, label, from, to, want);
 }
 
 int main(void)

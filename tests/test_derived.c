@@ -10,8 +10,8 @@
  *     the slew-averaged mass matrix and Jacobian, C* = the linearisation at
  *     alpha_f, (53) = the static equilibrium (selfcheck.h on the derived
  *     model);
- *  3. f, g (32)-(33) of the derived model by differentiating the derived
- *     equations (GSL central differences);
+ *  3. (f, g (32)-(33) of the derived model by differentiating the derived
+ *     equations: tests/test_transform.c);
  *  4. the closed form against the derived numerics over 1/12 orbit, for the
  *     8 cases (measured bounds);
  *  5. the leads of issue 11: omega_v* 65.999 -> 65.585 in Case 1, Case 6
@@ -23,59 +23,10 @@
 #include "exact.h"
 #include "selfcheck.h"
 #include "slew.h"
-#include <gsl/gsl_deriv.h>
 #include <gsl/gsl_rng.h>
 
 static sv_solution S;
 static sv_exact X;
-static double TH, BASE[5];
-static int WHICH, EQ, BUTENIN;
-
-/* f or g of the closed form, or the same from the derived equations:
-   -(M psi~'' + R) with u'' = 0 (x = psi~, psi~', psi~'', u, u') */
-static double value(const double x[5])
-{
-    if (BUTENIN) {
-        double f, g;
-        sv_fg_at(&S, TH, x, &f, &g);
-        return EQ ? g : f;
-    }
-    sv_slew_state st;
-    sv_slew_eval(&S.c, TH, &st);
-    double a = sv_slew_alpha_linear(&S.c, TH), M[2][2], R[2];
-    double y[4] = {S.d.lin.psi0 + x[0], x[1], x[3], x[4]};
-    sv_exact_parts(&X, a, st.da, st.dda, y, M, R);
-    return -(M[EQ][0] * x[2] + R[EQ]);
-}
-
-static double fn(double v, void *p)
-{
-    (void)p;
-    double x[5];
-    memcpy(x, BASE, sizeof x);
-    x[WHICH] = v;
-    return value(x);
-}
-
-static double d1(int which)
-{
-    WHICH = which;
-    gsl_function F = {fn, NULL};
-    double r, er;
-    gsl_deriv_central(&F, BASE[which], 1e-4, &r, &er);
-    return r;
-}
-
-static double d2(int i, int j)
-{
-    double h = 1e-3, save = BASE[j];
-    BASE[j] = save + h;
-    double a = d1(i);
-    BASE[j] = save - h;
-    double b = d1(i);
-    BASE[j] = save;
-    return (a - b) / (2 * h);
-}
 
 static int solve_case(int k, sv_eom_kind model, sv_case *c, sv_solution *s)
 {
@@ -177,27 +128,6 @@ int main(void)
         check_below(name, lw, 1e-7, "(36)-(37)");
         snprintf(name, sizeof name, "case%d derived: the mass matrix at alpha_f is C11*..C22* (C12*, C21* at alpha_f)", k);
         check_below(name, mw, 1e-12, "(35)");
-        /* 3. f, g by differentiation, at 5 points of the slew */
-        double fw[8] = {0};
-        struct { int eq, i, j; } q[] = {{0, 1, -1}, {0, 4, -1}, {1, 1, -1}, {0, 0, 0}, {1, 0, 0}, {0, 0, 3}, {0, 2, 3}, {1, 1, 1}};
-        for (int j = 1; j <= 5; j++) {
-            TH = S.c.dtheta * j / 6;
-            memset(BASE, 0, sizeof BASE);
-            for (int n = 0; n < 8; n++) {
-                EQ = q[n].eq;
-                BUTENIN = 1;
-                double bv = q[n].j < 0 ? d1(q[n].i) : d2(q[n].i, q[n].j);
-                BUTENIN = 0;
-                double xv = q[n].j < 0 ? d1(q[n].i) : d2(q[n].i, q[n].j);
-                fw[n] = fmax(fw[n], fabs(bv - xv) / (1 + fabs(xv)));
-            }
-        }
-        const char *what[8] = {"df/dpsi~'", "df/du' (the u' alpha' term)", "dg/dpsi~' (no alpha' psi~')", "d2f/dpsi~2",
-                               "d2g/dpsi~2", "d2f/dpsi~ du", "d2f/dpsi~'' du", "d2g/dpsi~'2"};
-        for (int n = 0; n < 8; n++) {
-            snprintf(name, sizeof name, "case%d derived: f, g vs the derived equations: %s", k, what[n]);
-            check_below(name, fw[n], 1e-5, "(32)-(33) re-derived (central differences)");
-        }
         /* 4. against the derived numerics over 1/12 orbit */
         sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .model = SV_EOM_DERIVED};
         sv_comparison cmp;

@@ -5,6 +5,7 @@
  * non-physical or inconsistent [physical] file as a one-line error naming
  * file, line and key. */
 #include "caseini.h"
+#include "case_edit.h"
 #include "check.h"
 #include "physical.h"
 #include <gsl/gsl_integration.h>
@@ -18,17 +19,7 @@ static const char *good =
 
 static void bad(const char *label, const char *from, const char *to, const char *want)
 {
-    char text[4096];
-    const char *p = strstr(good, from);
-    if (!p) { check_true(label, 0, "test setup", "pattern not found"); return; }
-    snprintf(text, sizeof text, "%.*s%s%s", (int)(p - good), good, to, p + strlen(from));
-    sv_case c;
-    sv_error e;
-    e.msg[0] = '\0';
-    int rc = sv_case_parse("x.ini", text, strlen(text), SV_RAD_PAPER, &c, &e);
-    int ok = rc != 0 && strstr(e.msg, want) != NULL && !strchr(e.msg, '\n');
-    check_report(ok, label, "issue 11 section 5: one-line error FILE:LINE: KEY: reason",
-                 "rc %d, message '%s', want '%s'", rc, e.msg, want);
+    expect_bad(good, label, from, to, want);
 }
 
 /* the clamped mode with the exact lambda1 and its sigma1 */

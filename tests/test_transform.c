@@ -8,16 +8,19 @@
  *   d2f/dpsi~2  d2g/dpsi~2  d2f/dpsi~du (25)-(26) at 2nd order (E3)
  *   d2f/dpsi~'' du                     the u term of C11 moved into f
  *   df/du - dF1/du = (3/2){k eps_l b1 cos(2psi0+a) + ...} the instantaneous C14
- *   dF1/dpsi~ = -C13 at the instantaneous alpha (25), (27) (E3, E4) */
+ *   dF1/dpsi~ = -C13 at the instantaneous alpha (25), (27) (E3, E4)
+ * for the paper's model and, with f, g of --model derived (the u' alpha'
+ * term of (12) and no alpha' psi~' in (13), errata D2, D3), against the
+ * derived equations (exact.h). */
 #include "butenin.h"
 #include "caseini.h"
 #include "check.h"
-#include "eom.h"
+#include "exact.h"
 #include "slew.h"
 #include <gsl/gsl_deriv.h>
 
 static sv_solution S;
-static sv_model M;
+static sv_exact X;
 static double TH;
 static int WHICH, EQ;   /* which state component varies; 0: f/(12), 1: g/(13) */
 static double BASE[5];  /* psi~, psi~', psi~'', u, u' */
@@ -34,7 +37,7 @@ static double value(const double x[5])
     sv_slew_eval(&S.c, TH, &st);
     double a = sv_slew_alpha_linear(&S.c, TH);
     double y[4] = {S.d.lin.psi0 + x[0], x[1], x[3], x[4]}, Mm[2][2], R[2];
-    sv_eom_slew_parts(&M, a, st.da, st.dda, y, Mm, R);
+    sv_exact_parts(&X, a, st.da, st.dda, y, Mm, R);
     /* u'' = 0 here: only psi'' enters */
     return -(Mm[EQ][0] * x[2] + R[EQ]);
 }
@@ -73,14 +76,15 @@ int main(void)
 {
     const char *files[] = {"cases/case1.ini", "cases/case6.ini", "cases/case7.ini"};
     char name[200];
-    for (int fi = 0; fi < 3; fi++) {
+    for (int run = 0; run < 6; run++) {
+        int fi = run % 3;
         sv_case c;
         sv_error e;
-        if (sv_case_read(files[fi], SV_RAD_PAPER, &c, &e) || sv_solve(&c, NULL, &S, &e)) {
+        sv_solve_opts so = {.model = run < 3 ? SV_EOM_PAPER : SV_EOM_DERIVED};
+        if (sv_case_read(files[fi], SV_RAD_PAPER, &c, &e) || sv_solve(&c, &so, &S, &e) || sv_exact_init(&X, &S, &e)) {
             printf("FAIL setup %s [setup]\n", files[fi]);
             continue;
         }
-        sv_model_init(&M, &S.c);
         const double el = c.eps_l, e3 = S.k.eps3, e4 = S.k.eps4, k = S.k.k, b1 = S.k.beta1, dJ = c.J02 - c.J01;
         double worst[9] = {0};
         for (int j = 1; j <= 5; j++) {
@@ -111,7 +115,10 @@ int main(void)
                                "d2f/dpsi~ du", "d2f/dpsi~'' du (u term of C11)", "d2g/dpsi~'2 (E10)",
                                "linear terms: f + C14(theta) u, C13(theta) (E3, E4)"};
         for (int n = 0; n < 9; n++) {
-            snprintf(name, sizeof name, "%s: (32)-(33) vs exact (12)-(13): %s", files[fi], what[n]);
+            if (run < 3)
+                snprintf(name, sizeof name, "%s: (32)-(33) vs exact (12)-(13): %s", files[fi], what[n]);
+            else
+                snprintf(name, sizeof name, "%s --model derived: f, g vs the derived equations: %s", files[fi], what[n]);
             check_below(name, worst[n], 1e-5, "re-derivation of the transformation (central differences)");
         }
     }
