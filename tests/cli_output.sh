@@ -110,3 +110,46 @@ timeout 10 "$S" solve "$dev_null" >"$T/so" 2>"$T/se"; rc=$?
 "$S" check cases/case1.ini paper/case1.printed --ledger "$T/dir" >"$T/so" 2>"$T/se"; rc=$?
 [ $rc = 1 ] && [ ! -s "$T/so" ] && grep -q "^slewvop: $T/dir: is a directory, not an errata ledger$" "$T/se" \
     && ok "--ledger DIR: an error, not an empty ledger" "inputs" || bad "ledger dir" "inputs" "rc=$rc $(cat "$T/se")"
+
+# a fatal signal mid-write (SIGTERM, raised by a write(2) shim halfway
+# through the temporary file): the process dies of it, the temporary file is
+# removed and the old file is intact.  The shim needs LD_PRELOAD, which a
+# sanitizer build refuses: there it is a NOTE, not a silent pass.
+if ldd "$S" 2>/dev/null | grep -q 'libasan'; then
+    echo "NOTE: $S is a sanitizer build (LD_PRELOAD refused): the SIGTERM-mid-write test runs on the plain build"
+else
+    cat > "$T/kill.c" <<'CEOF'
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+ssize_t write(int fd, const void *b, size_t n)
+{
+    static ssize_t (*real)(int, const void *, size_t);
+    if (!real)
+        real = (ssize_t (*)(int, const void *, size_t))dlsym(RTLD_NEXT, "write");
+    char p[64], t[4096];
+    snprintf(p, sizeof p, "/proc/self/fd/%d", fd);
+    ssize_t k = readlink(p, t, sizeof t - 1);
+    if (k > 0) {
+        t[k] = '\0';
+        if (strstr(t, ".tmp")) {
+            real(fd, b, n / 2);
+            raise(SIGTERM);
+        }
+    }
+    return real(fd, b, n);
+}
+CEOF
+    if ${CC:-cc} -shared -fPIC -o "$T/kill.so" "$T/kill.c" -ldl 2>"$T/cc.err"; then
+        echo keep > "$T/k.out"
+        LD_PRELOAD="$T/kill.so" "$S" solve cases/case1.ini -o "$T/k.out" >/dev/null 2>&1; rc=$?
+        [ $rc = 143 ] && [ "$(cat "$T/k.out")" = keep ] && notmp "$T/k.out" \
+            && ok "SIGTERM halfway through the write: dies of it (143), no temporary file, the old file intact" "-o rule" \
+            || bad "SIGTERM mid-write" "-o rule" "rc=$rc content '$(head -c 20 "$T/k.out")' tmp: $(ls "$T" | grep -c '^k.out.tmp')"
+    else
+        bad "SIGTERM mid-write" "-o rule" "cannot build the write(2) shim: $(head -2 "$T/cc.err")"
+    fi
+fi
