@@ -125,8 +125,10 @@ static void runs(sv_buf *b, const sv_scan_axis *ax, int nax, int k, long total, 
 {
     long n = ax[k].v.n;
     unsigned char *on = calloc((size_t)n, 1);
-    if (!on)
-        abort();
+    if (!on) {
+        b->oom = 1; /* sv_buf_commit reports it; no exit outside main */
+        return;
+    }
     for (long idx = 0; idx < total; idx++) {
         long ii[SV_SCAN_MAXKEYS];
         point_index(ax, nax, idx, ii);
@@ -182,8 +184,10 @@ int sv_scan(const sv_scan_job *job, const sv_scan_axis *ax, int nax, sv_buf *out
         long ii[SV_SCAN_MAXKEYS];
         point_index(ax, nax, idx, ii);
         pt[idx].hit = calloc((size_t)base->n + 1, 1);
-        if (!pt[idx].hit)
-            abort();
+        if (!pt[idx].hit) {
+            rc = sv_fail(err, NULL, 0, "--scan", "out of memory");
+            break;
+        }
         if (run_point(job, ax, nax, ii, s, res, pt[idx].status, sizeof pt[idx].status) == 0) {
             for (int r = 0; r < base->n; r++) {
                 int j = find_row(base, r, res);

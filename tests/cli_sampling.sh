@@ -44,8 +44,11 @@ PYEOF
     && ok "compare --points 200 at r_v = 5000: used, with a too-coarse warning" "issue 9 sampling" || bad "coarse --points warning" "issue 9 sampling" "$(cat "$T/c2.err")"
 # the eight cases keep their default (2001) and warn about nothing new
 "$S" compare cases/case1.ini --format json 2>/dev/null | grep -q '"points": 2001,' && ok "compare case 1: 2001 points as before" "issue 9: outputs unchanged" || bad "case 1 points" "issue 9" "not 2001"
-"$S" compare cases/case1.ini --points 1201 2>&1 >/dev/null | grep -q "too coarse" && bad "report's --points 1201" "Makefile" "warned" || ok "the report's --points 1201 (1/12 orbit) is fine grained enough" "Makefile"
-"$S" compare cases/case1.ini --to orbit --points 4001 2>&1 >/dev/null | grep -q "too coarse" && bad "report's --points 4001" "Makefile" "warned" || ok "the report's --points 4001 (orbit) is fine grained enough" "Makefile"
+for a in "--points 1201" "--to orbit --points 4001"; do
+    "$S" compare cases/case1.ini $a 2>"$T/warn" >/dev/null; rc=$?
+    [ $rc = 0 ] && ! grep -q "too coarse" "$T/warn" && ok "the report's $a is fine grained enough" "Makefile" \
+        || bad "report's $a" "Makefile" "rc=$rc $(head -1 "$T/warn")"
+done
 
 # sweep: the same rule; its point equals compare with the same points
 n2=$("$S" sweep "$T/stiff.ini" --vary r_v=5000:5000:1 2>/dev/null | grep -v '^#' | cut -f2)

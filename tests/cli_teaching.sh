@@ -41,7 +41,9 @@ grep -q 'velocity form (Butenin): the velocities' "$T/e.txt" && grep -q 'ψ₀' 
     && ok "trace --explain: defines the velocity form, Unicode symbols, the small parameter" "issue 13" || bad "explain content" "issue 13" "missing"
 "$S" trace cases/case1.ini --explain --ascii 2>/dev/null | LC_ALL=C grep -q -P '[^\x00-\x7F]' \
     && bad "trace --explain --ascii" "issue 13" "non-ASCII bytes" || ok "trace --explain --ascii is plain ASCII" "issue 13"
-"$S" trace cases/case1.ini 2>/dev/null | grep -q 'formula:' && bad "plain trace" "issue 13" "has formulas" || ok "plain trace has no formulas (unchanged)" "issue 13"
+"$S" trace cases/case1.ini 2>/dev/null > "$T/plain.txt"; rc=$?
+[ $rc = 0 ] && grep -q '^Step ' "$T/plain.txt" && ! grep -q 'formula:' "$T/plain.txt" && ok "plain trace has no formulas (unchanged)" "issue 13" \
+    || bad "plain trace" "issue 13" "rc=$rc, or has formulas, or no step"
 # exercises: the answers' checks
 for k in 1 3 4; do
     out=$("$S" trace cases/case1.ini --exercise $k 2>/dev/null)
