@@ -83,6 +83,7 @@ FIGS   := $(CASES:%=$(R)/fig/case%.tex) $(R)/fig/orbit.tex $(R)/fig/errors.tex $
 FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%=$(R)/tex/check%.tex) $(R)/tex/checksummary.tex \
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/flips1.tex $(R)/tex/derivsummary.tex \
+          $(R)/tex/claimsnum.tex $(R)/tex/budget.tex $(R)/tex/improvedacc.tex \
           $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
           $(foreach k,1 2 3 4 5,$(R)/tex/exercise$(k).tex)
 # the report's text: report.tex orders the sections of report/*.tex
@@ -185,6 +186,68 @@ $(R)/data/sweep_rv.tsv: cases/case1.ini $(SV)
 $(R)/data/sweep_el.tsv: cases/case1.ini $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) sweep $< --vary delta_theta=4deg:12deg:33 --vary length_ratio=1.5:6:19 -o $@
+# ---- the paper's claims (issue 12): report/claims.tex
+CL := $(R)/data/claims
+$(CL)/budget%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) budget $< --to orbit --format json -o $@ 2>/dev/null
+$(CL)/cmp_paper_twelfth%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format json --to twelfth -o $@ 2>/dev/null
+$(CL)/cmp_paper_orbit%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format json --to orbit -o $@ 2>/dev/null
+$(CL)/cmp_improved_twelfth%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format json --to twelfth --form improved -o $@ 2>/dev/null
+$(CL)/cmp_improved_orbit%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format json --to orbit --form improved -o $@ 2>/dev/null
+$(CL)/trunc%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) integrate $< --model full --modes 2 --to twelfth --points 2001 -o $@
+$(CL)/model_paper%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) integrate $< --to orbit --points 2001 -o $@
+$(CL)/model_derived%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) integrate $< --model derived --to orbit --points 2001 -o $@
+$(CL)/sweep_rv.tsv: $(R)/data/sweep_rv.tsv
+	@mkdir -p $(dir $@)
+	cp $< $@
+$(CL)/sweep_el.tsv: $(R)/data/sweep_el.tsv
+	@mkdir -p $(dir $@)
+	cp $< $@
+$(CL)/sweep_rv_improved.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary delta_theta=4deg:12deg:33 --vary r_v=30:150:25 --form improved -o $@
+$(CL)/sweep_el_improved.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary delta_theta=4deg:12deg:33 --vary length_ratio=1.5:6:19 --form improved -o $@
+$(CL)/sweep_eps.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary epsilon=0.005:0.2:9 -o $@
+$(CL)/sweep_eps_improved.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --vary epsilon=0.005:0.2:9 --form improved -o $@
+$(CL)/random.tsv: scripts/claims_random.py $(SV)
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_random.py $(SV) 200 12 $(CL)/random > $@.tmp && mv $@.tmp $@
+CLDATA := $(foreach k,$(CASES),$(CL)/budget$(k).json $(CL)/cmp_paper_twelfth$(k).json $(CL)/cmp_paper_orbit$(k).json \
+            $(CL)/cmp_improved_twelfth$(k).json $(CL)/cmp_improved_orbit$(k).json $(CL)/trunc$(k).tsv \
+            $(CL)/model_paper$(k).tsv $(CL)/model_derived$(k).tsv) \
+          $(CL)/sweep_rv.tsv $(CL)/sweep_el.tsv $(CL)/sweep_rv_improved.tsv $(CL)/sweep_el_improved.tsv \
+          $(CL)/sweep_eps.tsv $(CL)/sweep_eps_improved.tsv $(CL)/random.tsv
+$(R)/tex/claimsnum.tex: $(CLDATA) scripts/claims_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_tables.py numbers $(CL) > $@.tmp && mv $@.tmp $@
+$(R)/tex/budget.tex: $(CASES:%=$(CL)/budget%.json) scripts/claims_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_tables.py budget $(CASES:%=$(CL)/budget%.json) > $@.tmp && mv $@.tmp $@
+$(R)/tex/improvedacc.tex: $(CLDATA) scripts/claims_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_tables.py improved $(CL) > $@.tmp && mv $@.tmp $@
+
 $(R)/data/marks.tsv: $(CASES:%=cases/case%.ini) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py casemarks $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@

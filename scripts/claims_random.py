@@ -5,7 +5,7 @@ Draws N spacecraft (a fixed seed, so the same bytes every build) from ranges
 around the paper's cases -- none of them one of the 8 cases -- writes each as a
 case file in DIR, and runs `compare --to orbit --format json` with --form
 paper and --form improved.  Prints TSV: the drawn values, psi.relative and
-u.relative of both forms, and a status (ok, or the first word of the error).
+u.relative of both forms, the number of validity warnings (stderr) and a status (ok, or the first word of the error).
 Standard library only."""
 import json, os, random, subprocess, sys
 
@@ -30,14 +30,15 @@ def rel(sv, path, form):
     if p.returncode:
         return None, (p.stderr.split(":")[-1].strip().split() or ["error"])[0]
     d = json.loads(p.stdout)
-    return (d["psi"]["relative"], d["u"]["relative"]), "ok"
+    warned = sum(1 for line in p.stderr.splitlines() if "warning:" in line)
+    return (d["psi"]["relative"], d["u"]["relative"], warned), "ok"
 
 
 def main(argv):
     sv, n, seed, out = argv[1], int(argv[2]), int(argv[3]), argv[4]
     os.makedirs(out, exist_ok=True)
     rng = random.Random(seed)
-    print("# " + " ".join(r[0] for r in RANGES) + " paper_psi_rel paper_u_rel improved_psi_rel improved_u_rel status")
+    print("# " + " ".join(r[0] for r in RANGES) + " paper_psi_rel paper_u_rel improved_psi_rel improved_u_rel warnings status")
     for i in range(n):
         v = {k: lo + (hi - lo) * rng.random() for k, lo, hi, _ in RANGES}
         path = os.path.join(out, "r%03d.ini" % i)
@@ -47,9 +48,9 @@ def main(argv):
         b, sb = rel(sv, path, "improved")
         vals = " ".join("%.6g" % v[r[0]] for r in RANGES)
         if a and b:
-            print("%s %.6e %.6e %.6e %.6e ok" % (vals, a[0], a[1], b[0], b[1]))
+            print("%s %.6e %.6e %.6e %.6e %d ok" % (vals, a[0], a[1], b[0], b[1], a[2]))
         else:
-            print("%s - - - - %s" % (vals, sa if sa != "ok" else sb))
+            print("%s - - - - - %s" % (vals, sa if sa != "ok" else sb))
 
 
 if __name__ == "__main__":

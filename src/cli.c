@@ -14,6 +14,7 @@
 #include "caseini.h"
 #include "casekeys.h"
 #include "checker.h"
+#include "budget.h"
 #include "compare.h"
 #include "handover.h"
 #include "trace.h"
@@ -295,6 +296,24 @@ static const char help_compare[] =
     "          modes.\n"
     "  --constants printed|authors, --start  as for solve (the closed form and\n"
     "                  the exact equations alike)\n";
+
+static const char help_budget[] =
+    "usage: slewvop budget CASE.ini [--radians paper|exact] [--to END] [--tol T]\n"
+    "         [--stepper S] [--format text|json] [-o FILE]\n"
+    "\n"
+    "The error budget of the closed form (issue 12): the state error at theta =\n"
+    "Delta theta (closed form minus numerics: psi, dpsi, u, du) of (51) as the\n"
+    "paper states it ('paper'), of the linear (40) ('linear'), and of the\n"
+    "first-order variation of parameters in Cartesian elements driven by the\n"
+    "paper's f, g (32)-(33) ('fg'), by the whole residual of (12)-(13) with alpha\n"
+    "linearised (29) ('alpha29') or with alpha of (16) ('full', the improved\n"
+    "form's); what the rates (50) do over the slew (gamma' Dtheta, A' Dtheta/A);\n"
+    "the slew's share of a pitch period; the max after-slew errors to END\n"
+    "(default twelfth; 2001 points) of (52) from (51) ('closed'), from the numerical state\n"
+    "('exact'), of the improved form from its own and from the numerical state,\n"
+    "and of (40); and the velocity the gyroscopic terms of (38)-(39) force at\n"
+    "the hand-over.  JSON keys: handover, rates, pitch_share, vib_periods,\n"
+    "after, gyro.\n";
 
 static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex]\n"
@@ -927,6 +946,27 @@ static int cmd_compare(opts *o)
     return finish(o, &b);
 }
 
+static int cmd_budget(opts *o)
+{
+    if (pick_format(o, "text", "text json"))
+        return 1;
+    sv_case c;
+    double end;
+    if (read_case(o, &c) || resolve_end(o, &c, &end))
+        return 1;
+    if (end <= c.dtheta)
+        return usage(o, "--to: the budget needs an end after the slew (Delta theta = %.6g)", c.dtheta);
+    sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol};
+    sv_budget_result r;
+    sv_error e;
+    if (sv_budget(&c, &io, end, &r, &e))
+        return report(o->pos[0], &e);
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_budget_print(&b, o->pos[0], strcmp(o->format, "json") == 0, &r);
+    return finish(o, &b);
+}
+
 static int cmd_trace(opts *o)
 {
     if (closed_form_model(o))
@@ -1074,6 +1114,8 @@ static const command commands[] = {
      "check CASE.ini PRINTED  the paper's printed numbers against ours", help_check},
     {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover --constants",
      "compare CASE.ini     accuracy of the closed form against the numerics", help_compare},
+    {"budget", cmd_budget, 1, "--radians --to --tol --stepper --format -o",
+     "budget CASE.ini      the error budget of the closed form (hand-over, averaging)", help_budget},
     {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form --constants",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
     {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants",

@@ -3,9 +3,10 @@
 #include "exact.h"
 #include "slew.h"
 #include <gsl/gsl_math.h>
+#include <stdlib.h>
 #include <string.h>
 
-void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
+static void residual(const sv_solution *s, double th, int alpha_linear, double *f, double *g)
 {
     const sv_linear *L = &s->d.lin;
     double y[4];
@@ -24,9 +25,19 @@ void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
     sv_slew_state sl;
     sv_slew_eval(&s->c, th, &sl);
     double M[2][2], R[2];
-    sv_exact_parts(&m, sl.a, sl.da, sl.dda, y, M, R);
+    sv_exact_parts(&m, alpha_linear ? sv_slew_alpha_linear(&s->c, th) : sl.a, sl.da, sl.dda, y, M, R);
     *f = -(M[0][0] * ddp + M[0][1] * ddu + R[0]);
     *g = -(M[1][0] * ddp + M[1][1] * ddu + R[1]);
+}
+
+void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
+{
+    residual(s, th, 0, f, g);
+}
+
+static void residual_alpha29(const sv_solution *s, double th, double *f, double *g)
+{
+    residual(s, th, 1, f, g);
 }
 
 /* The linear gyroscopic terms of (38)-(39), f* = c1 u' + ..., g* = -c2 psi' + ...
@@ -35,7 +46,7 @@ void sv_residual_during(const sv_solution *s, double th, double *f, double *g)
  * c/omega_v) but its velocity is not (order c A): at the hand-over it must not
  * be read as free motion.  Returns the forced state at theta = Dtheta of the
  * amplitudes and phases of A. */
-static void gyro_forced(const sv_solution *s, const sv_after *A, double x[4])
+void sv_gyro_forced(const sv_solution *s, const sv_after *A, double x[4])
 {
     const sv_linear *L = &A->lin;
     const double sa = sin(sv_alpha_f(&s->c)), th = s->c.dtheta;
@@ -71,7 +82,7 @@ int sv_improved_after(sv_solution *s, const double st[4], sv_error *err)
     for (int it = 0; it < 8; it++) {
         if (sv_after_from_state(s, free_st, 1, A, err))
             return -1;
-        gyro_forced(s, A, x);
+        sv_gyro_forced(s, A, x);
         for (int k = 0; k < 4; k++)
             free_st[k] = st[k] - x[k];
     }
@@ -79,14 +90,18 @@ int sv_improved_after(sv_solution *s, const double st[4], sv_error *err)
     return 0;
 }
 
-int sv_improve(sv_solution *s, sv_error *err)
+int sv_first_order_state(const sv_solution *s, sv_residual_kind kind, double st[4], sv_error *err)
 {
-    if (s->opts.model != SV_EOM_PAPER)
-        return sv_fail(err, NULL, 0, "--form", "improved is built on the paper's (12)-(15) only (--model paper)");
-    sv_during *d = &s->d;
-    sv_during keep = *d;
-    if (sv_slew_averages(s, sv_residual_during, d->F, d->G, err))
+    static const sv_fg_fn fn[] = {sv_fg_during, residual_alpha29, sv_residual_during};
+    sv_solution *w = malloc(sizeof *w);
+    if (!w)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    *w = *s;
+    sv_during *d = &w->d;
+    if (sv_slew_averages(w, fn[kind], d->F, d->G, err)) {
+        free(w);
         return -1;
+    }
     /* first-order variation of parameters in Cartesian elements: with unit
        amplitude, sv_rates gives a' = <r cos tau>/omega and c = -<r sin tau>/omega,
        so q(Dtheta) = A sin T + Dtheta (a' sin T + c cos T) and
@@ -95,11 +110,11 @@ int sv_improve(sv_solution *s, sv_error *err)
        state give it in (51)'s layout (sv_handover_state reads it off). */
     double ap, cp, av, cv;
     sv_rates(&d->lin, d->F, d->G, 1.0, 1.0, &ap, &cp, &av, &cv);
-    const double th = s->c.dtheta;
-    double amp[2] = {d->A_p0, d->A_v0}, gam[2] = {d->gamma_p0, d->gamma_v0}, w[2] = {d->lin.omega_p, d->lin.omega_v};
+    const double th = w->c.dtheta;
+    double amp[2] = {d->A_p0, d->A_v0}, gam[2] = {d->gamma_p0, d->gamma_v0}, om[2] = {d->lin.omega_p, d->lin.omega_v};
     double a1[2] = {ap, av}, c1[2] = {cp, cv}, dA[2], dg[2];
     for (int m = 0; m < 2; m++) {
-        double T = w[m] * th + gam[m];
+        double T = om[m] * th + gam[m];
         double q = amp[m] * sin(T) + th * (a1[m] * sin(T) + c1[m] * cos(T));
         double qd = amp[m] * cos(T) + th * (a1[m] * cos(T) - c1[m] * sin(T));
         double A1 = hypot(q, qd), tau = A1 > 0 ? atan2(q, qd) : T;
@@ -107,8 +122,19 @@ int sv_improve(sv_solution *s, sv_error *err)
         dg[m] = remainder(tau - T, 2 * M_PI) / th;
     }
     d->dA_p = dA[0]; d->dgamma_p = dg[0]; d->dA_v = dA[1]; d->dgamma_v = dg[1];
+    w->opts.state = SV_STATE_VELOCITY;
+    sv_handover_state(w, st);
+    free(w);
+    return 0;
+}
+
+int sv_improve(sv_solution *s, sv_error *err)
+{
+    if (s->opts.model != SV_EOM_PAPER)
+        return sv_fail(err, NULL, 0, "--form", "improved is built on the paper's (12)-(15) only (--model paper)");
+    /* during the slew: (51) as printed by the paper */
     double st[4];
-    sv_handover_state(s, st);
-    *d = keep; /* during the slew: (51) as printed by the paper */
+    if (sv_first_order_state(s, SV_RESIDUAL_FULL, st, err))
+        return -1;
     return sv_improved_after(s, st, err);
 }

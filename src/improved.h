@@ -36,6 +36,17 @@ int sv_improve(sv_solution *s, sv_error *err);
 /* Item 3 alone: (52) of s (re)started from the state st at Dtheta. */
 int sv_improved_after(sv_solution *s, const double st[4], sv_error *err);
 
+/* The part of the state at Dtheta that the velocity terms of (38)-(39) force
+   in (52) with the amplitudes and phases of A (item 3). */
+void sv_gyro_forced(const sv_solution *s, const sv_after *A, double x[4]);
+
+/* The state at Dtheta of the first-order variation of parameters in
+   Cartesian elements, driven by: the paper's f, g (32)-(33); the residual of
+   the exact (12)-(13) with alpha linearised (29); or with alpha of (16) (the
+   improved form's).  The error budget compares the three. */
+typedef enum { SV_RESIDUAL_PAPER_FG = 0, SV_RESIDUAL_ALPHA29 = 1, SV_RESIDUAL_FULL = 2 } sv_residual_kind;
+int sv_first_order_state(const sv_solution *s, sv_residual_kind kind, double st[4], sv_error *err);
+
 /* The exact residual f_ex, g_ex at theta (0 <= theta <= Dtheta) on the
    linear solution (40) of s->d. */
 void sv_residual_during(const sv_solution *s, double theta, double *f, double *g);

@@ -42,3 +42,27 @@ done
 expect_error "--form bogus" "solve: --form: 'bogus' is not paper or improved" solve cases/case1.ini --form bogus
 expect_error "--handover bogus" "compare: --handover: 'bogus' is not closed or exact" compare cases/case1.ini --handover bogus
 expect_error "--handover is compare's" "solve: " solve cases/case1.ini --handover exact
+# budget: its hand-over and after-slew numbers are compare's (two code paths)
+"$S" budget cases/case6.ini --to orbit --format json > "$T/b.json" 2>/dev/null
+"$S" compare cases/case6.ini --to orbit --format json --points 2001 > "$T/c2.json" 2>/dev/null
+"$S" compare cases/case6.ini --to orbit --format json --points 2001 --handover exact > "$T/e2.json" 2>/dev/null
+"$S" compare cases/case6.ini --to orbit --format json --points 2001 --form improved > "$T/i2.json" 2>/dev/null
+if "$PY" - "$T/b.json" "$T/c2.json" "$T/e2.json" "$T/i2.json" <<'PYEOF'
+import json, sys
+b, c, e, i = (json.load(open(p)) for p in sys.argv[1:5])
+for k in ("psi", "dpsi", "u", "du"):
+    assert abs(b["handover"]["paper"][k] - c["handover"][k]) <= 1e-6 * abs(c["handover"][k]) + 1e-12, k
+    assert abs(b["handover"]["full"][k] - i["handover"][k]) <= 1e-6 * abs(i["handover"][k]) + 1e-12, k
+assert abs(b["after"]["closed"]["psi"] - c["psi"]["max_after"]) <= 1e-6 * c["psi"]["max_after"]
+assert abs(b["after"]["exact"]["psi"] - e["psi"]["max_after"]) <= 1e-6 * e["psi"]["max_after"]
+assert abs(b["after"]["improved"]["psi"] - i["psi"]["max_after"]) <= 1e-6 * i["psi"]["max_after"]
+assert abs(b["after"]["linear"]["psi"] - c["linear"]["psi"]["max_after"]) <= 1e-6 * c["linear"]["psi"]["max_after"]
+# the lead of the budget: the slew angle (16) against (29) carries the pitch-velocity error
+h = b["handover"]
+assert abs(h["alpha29"]["dpsi"] - h["full"]["dpsi"]) > 0.9 * abs(h["paper"]["dpsi"])
+assert abs(h["fg"]["dpsi"] - h["paper"]["dpsi"]) < 0.05 * abs(h["paper"]["dpsi"])
+PYEOF
+then ok "budget agrees with compare (closed, exact, improved, linear); (16) vs (29) carries the Case 6 error" "issue 12 section 2"
+else bad "budget against compare" "issue 12 section 2" "see above"; fi
+"$S" budget --help | grep -q "JSON keys: handover, rates" && ok "budget --help" "house rules" || bad "budget --help" "house rules" "missing"
+expect_error "budget --to slew" "budget: --to: the budget needs an end after the slew" budget cases/case1.ini --to slew
