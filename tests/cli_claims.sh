@@ -15,7 +15,7 @@ for c in "solve cases/case6.ini" "solve cases/case6.ini --format json" "analytic
         || ok "$c --form improved changes the numbers" "issue 12 section 3"
 done
 for f in text json tsv; do
-    cmp -s <("$S" compare cases/case3.ini --format $f --points 101) <("$S" compare cases/case3.ini --format $f --points 101 --handover closed --form paper) \
+    cmp -s <("$S" compare cases/case3.ini --format $f --points 401) <("$S" compare cases/case3.ini --format $f --points 401 --handover closed --form paper) \
         && ok "compare --format $f: default = --handover closed --form paper" "issue 12 section 2" \
         || bad "compare --format $f: default" "issue 12 section 2" "bytes differ"
 done
