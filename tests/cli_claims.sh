@@ -66,3 +66,34 @@ then ok "budget agrees with compare (closed, exact, improved, linear); (16) vs (
 else bad "budget against compare" "issue 12 section 2" "see above"; fi
 "$S" budget --help | grep -q "JSON keys: handover, rates" && ok "budget --help" "house rules" || bad "budget --help" "house rules" "missing"
 expect_error "budget --to slew" "budget: --to: the budget needs an end after the slew" budget cases/case1.ini --to slew
+# the improved form as printed (solve --ascii, 4 decimals) = as evaluated (analytic), within the rounding;
+# the paper's printed form is not (so the check can fail)
+"$S" solve cases/case6.ini --form improved --ascii > "$T/si.txt" 2>/dev/null
+"$S" solve cases/case6.ini --ascii > "$T/sp.txt" 2>/dev/null
+"$S" analytic cases/case6.ini --form improved --points 401 > "$T/ai.tsv" 2>/dev/null
+if "$PY" - "$T/si.txt" "$T/sp.txt" "$T/ai.tsv" <<'PYEOF'
+import math, re, sys
+def forms(path):
+    ex = [l.split("=", 1) for l in open(path) if re.match(r"^(psi|u) = ", l)]
+    f = []
+    for lhs, rhs in ex:
+        rhs = re.sub(r"(\d|\))\s+sin\(", r"\1*sin(", rhs.strip())
+        f.append(compile(rhs, path, "eval"))
+    return f  # psi, u during; psi, u after
+fi, fp = forms(sys.argv[1]), forms(sys.argv[2])
+rows = [list(map(float, l.split())) for l in open(sys.argv[3]) if not l.startswith("#")]
+dt = 0.1745
+worst = worst_paper = 0.0
+for r in rows:
+    th = r[0]
+    k = 0 if th <= dt else 2
+    env = {"theta": th, "sin": math.sin}
+    for j, col in ((0, 1), (1, 3)):
+        worst = max(worst, abs(eval(fi[k + j], env) - r[col]))
+        if k == 2:
+            worst_paper = max(worst_paper, abs(eval(fp[k + j], env) - r[col]))
+assert worst < 1e-3, worst          # 4-decimal rounding of ~9 terms over theta <= pi/6
+assert worst_paper > 5e-3, worst_paper
+PYEOF
+then ok "solve --form improved as printed = analytic --form improved (Case 6, 4 decimals)" "issue 12 section 3"
+else bad "solve --form improved printed vs analytic" "issue 12 section 3" "see above"; fi
