@@ -17,7 +17,7 @@ set ylabel '$\psi$ (rad)'
 set format x ''
 plot data using ($1*180/pi):3 with lines lw 2 lc rgb '#1f5fa8' title 'closed form (51)/(52)', \
      data every 25 using ($1*180/pi):2 with points pt 7 ps 0.35 lc rgb '#c0392b' title 'numerical (12)-(15)'
-set ylabel '$u$ (tip deflection$/2l$)'
+set ylabel '$u$ (tip deflection$/l$)'
 set xlabel '$\theta$ (deg)'
 set format x '%g'
 unset label 1

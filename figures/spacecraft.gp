@@ -45,7 +45,7 @@ set label 5 '$L$' at 0.5*hx+1.15*px,0.5*hy+1.15*py center
 set arrow 3 from hx,hy to hx+l*bx,hy+l*by nohead dt 3 lc rgb '#555555'
 tx = hx + l*bx + c*Psi1(1)*nx; ty = hy + l*by + c*Psi1(1)*ny
 set arrow 4 from hx+l*bx,hy+l*by to tx,ty lw 1.5 lc rgb '#c0392b' size 0.08,20 front
-set label 6 '$2lu$ (tip deflection)' at tx+0.12,ty+0.05 left tc rgb '#c0392b'
+set label 6 '$lu$ (tip deflection)' at tx+0.12,ty+0.05 left tc rgb '#c0392b'
 set label 7 '$l$' at hx+0.55*l*bx+0.15*nx-0.1, hy+0.55*l*by+0.15*ny+0.1 center
 # angles: psi from the local vertical to x_0, alpha from x_0 to the beam
 set label 8 '$\psi$' at 2.15*cos(psi/2),2.15*sin(psi/2) center

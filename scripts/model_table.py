@@ -15,9 +15,11 @@ the reference model (half its peak-to-peak), as `compare` measures the closed
 form.
 """
 import json
+import os
 import re
 import subprocess
 import sys
+import tempfile
 
 MODELS = ('paper', 'derived', 'full')
 SPANS = (('twelfth', 2001), ('orbit', 8001))
@@ -61,6 +63,17 @@ def one_case(sv, case):
     for m in MODELS:
         f = json.loads(run(sv, 'frequencies', case, '--model', m, '--format', 'json'))
         d['freq_' + m] = (f['omega_p'], f['omega_v'])
+    # the vibration frequency at the start angle: the same case with delta_alpha = 0
+    text = open(case, encoding='utf-8').read()
+    fd, tmp = tempfile.mkstemp(suffix='.ini')
+    with os.fdopen(fd, 'w', encoding='utf-8') as f:
+        f.write(re.sub(r'(?m)^delta_alpha\s*=.*$', 'delta_alpha = 0 deg', text))
+    try:
+        for m in ('paper', 'derived'):
+            f0 = json.loads(run(sv, 'frequencies', tmp, '--model', m, '--format', 'json'))
+            d['sweep_' + m] = f0['omega_v'] - d['freq_' + m][1]
+    finally:
+        os.unlink(tmp)
     for end, n in SPANS:
         s = {m: series(sv, case, m, end, n) for m in MODELS}
         d['pd_' + end] = rel_diff(s['paper'], s['derived'])
@@ -105,6 +118,10 @@ def tex(rows):
     rng('mtcfdu', [d['cf_derived_twelfth'][1] for d in rows])
     rng('mtcfpu', [d['cf_paper_twelfth'][1] for d in rows])
     out.append(r'\newcommand{\mtdwvfullone}{%.3f}' % (rows[0]['freq_full'][1] - rows[0]['freq_derived'][1]))
+    for i, n in ((1, 'one'), (6, 'six')):
+        if len(rows) >= i:
+            out.append(r'\newcommand{\mtsweep%spaper}{%.2f}\newcommand{\mtsweep%sderived}{%.2f}' % (
+                n, abs(rows[i - 1]['sweep_paper']), n, abs(rows[i - 1]['sweep_derived'])))
     # table 1: frequencies
     out.append(r'\begin{table}[ht]\centering\small')
     out.append(r'\caption{After-slew linear frequencies of the three models (each linearised about its own'

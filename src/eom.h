@@ -1,7 +1,7 @@
 /* eom.h -- the exact equations of motion (12)-(15) in true anomaly theta.
  *
  * State y = {psi, psi', u, u'} (psi the total pitch, rad; u the first-mode
- * coordinate, half tip deflection over beam length).  Both equations are
+ * coordinate: the tip deflection over the beam length, errata D5).  Both equations are
  * linear in psi'', u'': M(theta, y) {psi'', u''} = -R(theta, y), with M the
  * 2x2 coefficient ("mass") matrix of (12)-(13) and R the rest.
  *
