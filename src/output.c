@@ -120,14 +120,27 @@ static int write_all(int fd, const char *p, size_t n)
 }
 
 /* Follow symbolic links from path to the file they name (which need not
-   exist); *target malloc'ed.  0, or -1 with err. */
-static int resolve_links(const char *path, char **target, sv_error *err)
+   exist); *target malloc'ed.  A link under /proc or /dev/fd (e.g.
+   /dev/stdout) is one of the kernel's magic links, whose text ("pipe:[N]")
+   is no path: there *target is path itself and *magic is set, to be opened
+   as it stands.  0, or -1 with err. */
+static int resolve_links(const char *path, char **target, int *magic, sv_error *err)
 {
     char *cur = strdup(path);
+    *magic = 0;
     if (!cur)
         return sv_fail(err, path, 0, NULL, "out of memory");
     for (int hops = 0;; hops++) {
         struct stat st;
+        if (strncmp(cur, "/proc/", 6) == 0 || strncmp(cur, "/dev/fd/", 8) == 0) {
+            free(cur);
+            cur = strdup(path);
+            if (!cur)
+                return sv_fail(err, path, 0, NULL, "out of memory");
+            *magic = 1;
+            *target = cur;
+            return 0;
+        }
         if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
             *target = cur;
             return 0;
@@ -163,9 +176,29 @@ static int resolve_links(const char *path, char **target, sv_error *err)
     }
 }
 
+/* The descriptor a path names outright: /dev/stdout, /dev/stderr,
+   /dev/fd/N, /proc/self/fd/N; else -1. */
+static int named_fd(const char *path)
+{
+    if (strcmp(path, "/dev/stdout") == 0)
+        return 1;
+    if (strcmp(path, "/dev/stderr") == 0)
+        return 2;
+    const char *n = strncmp(path, "/dev/fd/", 8) == 0 ? path + 8
+                    : strncmp(path, "/proc/self/fd/", 14) == 0 ? path + 14 : NULL;
+    if (!n || !*n)
+        return -1;
+    char *end;
+    long fd = strtol(n, &end, 10);
+    return *end || fd < 0 || fd > 1000000 ? -1 : (int)fd;
+}
+
 /* A device, FIFO or socket: written through, errors of write and close
-   reported (a FIFO whose reader left: EPIPE, not a silent SIGPIPE). */
-static int write_through(const sv_buf *b, const char *shown, const char *path, sv_error *err)
+   reported (a FIFO whose reader left: EPIPE, not a silent SIGPIPE).  A magic
+   link naming one of our descriptors (-o /dev/stdout) is written to that
+   descriptor as it stands (its append mode and offset kept, as the shell
+   set them); another magic link is opened for appending, never truncated. */
+static int write_through(const sv_buf *b, const char *shown, const char *path, int magic, sv_error *err)
 {
     sig_saved sv;
     struct sigaction ign, oldpipe;
@@ -174,14 +207,17 @@ static int write_through(const sv_buf *b, const char *shown, const char *path, s
     ign.sa_handler = SIG_IGN;
     signals_on(&sv);
     sigaction(SIGPIPE, &ign, &oldpipe);
-    int e = 0, fd = open(path, O_WRONLY | O_NOCTTY);
+    int own = magic ? named_fd(path) : -1;
+    if (own >= 0)
+        fflush(NULL); /* what stdio holds for it goes first */
+    int e = 0, fd = own >= 0 ? own : open(path, O_WRONLY | O_NOCTTY | (magic ? O_APPEND : 0));
     const char *what = "cannot open for writing";
     if (fd < 0) {
         e = errno;
     } else {
         what = "write error";
         e = write_all(fd, b->data, b->len);
-        if (close(fd) != 0 && !e)
+        if (own < 0 && close(fd) != 0 && !e)
             e = errno;
     }
     sigaction(SIGPIPE, &oldpipe, NULL);
@@ -257,11 +293,14 @@ int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err)
         return 0;
     }
     char *target = NULL;
-    if (resolve_links(path, &target, err))
+    int magic;
+    if (resolve_links(path, &target, &magic, err))
         return -1;
     struct stat st;
     int rc;
-    if (stat(target, &st) != 0) {
+    if (magic && stat(target, &st) == 0 && !S_ISDIR(st.st_mode)) {
+        rc = write_through(b, path, target, 1, err);
+    } else if (stat(target, &st) != 0) {
         if (errno == ENOENT)
             rc = write_atomic(b, path, target, NULL, err);
         else
@@ -274,7 +313,7 @@ int sv_buf_commit(const sv_buf *b, const char *path, sv_error *err)
         else
             rc = write_atomic(b, path, target, &st, err);
     } else {
-        rc = write_through(b, path, target, err);
+        rc = write_through(b, path, target, 0, err);
     }
     free(target);
     return rc;

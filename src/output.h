@@ -34,6 +34,10 @@ void sv_buf_puts(sv_buf *b, const char *s);
  *    written by these rules; the link stays;
  *  - a device, FIFO or socket is written through directly (open, write,
  *    close), every error reported ("/dev/full: write error: ...");
+ *  - a magic link of the kernel (under /proc or /dev/fd): /dev/stdout,
+ *    /dev/stderr, /dev/fd/N, /proc/self/fd/N are written to that descriptor
+ *    as the caller set it up (append mode kept); another is opened for
+ *    appending, never truncated or replaced;
  *  - a directory is an error.
  * While the temporary file exists, SIGHUP, SIGINT, SIGQUIT and SIGTERM
  * remove it before the process ends, and SIGXFSZ (a file-size limit) is

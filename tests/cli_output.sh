@@ -61,6 +61,24 @@ timeout 20 "$S" solve cases/case1.ini -o "$T/fifo" 2>/dev/null; rc=$?
 wait $reader
 [ $rc = 0 ] && [ -p "$T/fifo" ] && same "$T/got" && ok "-o FIFO: the reader gets the output, the FIFO stays" "-o rule" \
     || bad "-o fifo" "-o rule" "rc=$rc $(stat -c %F "$T/fifo")"
+# the kernel's magic links: -o /dev/stdout is our standard output as the
+# shell set it up (a pipe; a file opened for appending keeps its content),
+# no stray file is created
+mkdir "$T/cwd"
+Sabs=$(cd "$(dirname "$S")" && pwd)/$(basename "$S"); here=$(pwd)
+(cd "$T/cwd" && "$Sabs" solve "$here/cases/case1.ini" -o /dev/stdout 2>/dev/null | cat > "$T/piped")
+[ "$(cat "$T/piped")" = "$want" ] && [ -z "$(ls -A "$T/cwd")" ] && ok "-o /dev/stdout into a pipe: the output, no stray file" "-o rule" \
+    || bad "-o /dev/stdout pipe" "-o rule" "$(wc -c <"$T/piped") bytes; cwd: $(ls -A "$T/cwd")"
+echo keep > "$T/app"
+"$S" solve cases/case1.ini -o /dev/stdout >> "$T/app" 2>/dev/null
+[ "$(head -1 "$T/app")" = keep ] && [ "$(tail -n +2 "$T/app")" = "$want" ] && ok "-o /dev/stdout >> FILE: appended, the old content kept" "-o rule" \
+    || bad "-o /dev/stdout append" "-o rule" "$(head -c 40 "$T/app")"
+"$S" solve cases/case1.ini -o /dev/fd/3 3>"$T/fd3" >/dev/null 2>&1
+[ "$(cat "$T/fd3")" = "$want" ] && ok "-o /dev/fd/3: written to descriptor 3" "-o rule" || bad "-o /dev/fd/3" "-o rule" "$(wc -c <"$T/fd3") bytes"
+"$S" solve cases/case1.ini -o /dev/stdout >"$dev_full" 2>"$T/se"; rc=$?
+[ $rc = 1 ] && grep -q "^slewvop: /dev/stdout: write error: No space left on device$" "$T/se" && ok "-o /dev/stdout onto a full device: the write error reported" "-o rule" \
+    || bad "-o /dev/stdout full" "-o rule" "rc=$rc $(cat "$T/se")"
+
 # a directory
 mkdir "$T/dir"
 "$S" solve cases/case1.ini -o "$T/dir" >"$T/so" 2>"$T/se"; rc=$?
@@ -145,7 +163,7 @@ ssize_t write(int fd, const void *b, size_t n)
 CEOF
     if ${CC:-cc} -shared -fPIC -o "$T/kill.so" "$T/kill.c" -ldl 2>"$T/cc.err"; then
         echo keep > "$T/k.out"
-        LD_PRELOAD="$T/kill.so" "$S" solve cases/case1.ini -o "$T/k.out" >/dev/null 2>&1; rc=$?
+        rc=$( (LD_PRELOAD="$T/kill.so" "$S" solve cases/case1.ini -o "$T/k.out" >/dev/null 2>&1; echo $?) 2>/dev/null)
         [ $rc = 143 ] && [ "$(cat "$T/k.out")" = keep ] && notmp "$T/k.out" \
             && ok "SIGTERM halfway through the write: dies of it (143), no temporary file, the old file intact" "-o rule" \
             || bad "SIGTERM mid-write" "-o rule" "rc=$rc content '$(head -c 20 "$T/k.out")' tmp: $(ls "$T" | grep -c '^k.out.tmp')"
