@@ -86,6 +86,9 @@ FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%
           $(R)/tex/claimsnum.tex $(R)/tex/budget.tex $(R)/tex/improvedacc.tex \
           $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
           $(foreach k,1 2 3 4 5,$(R)/tex/exercise$(k).tex)
+# issue 10 (report/forensics.tex): the beta1 scan figure and its numbers
+FIGS   += $(R)/fig/scan.tex
+FRAGS  += $(R)/tex/forensics.tex
 # the report's text: report.tex orders the sections of report/*.tex
 REPORTTEX := report.tex $(wildcard report/*.tex)
 
@@ -274,6 +277,46 @@ FRAGS += $(R)/tex/models.tex
 $(R)/tex/models.tex: $(CASES:%=cases/case%.ini) $(SV) scripts/model_table.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/model_table.py $(SV) tex $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+# ---- issue 10: check --scan, --constants authors, --with-printed-rates (report/forensics.tex)
+SCAN1  := beta1=0.78:0.80:201
+$(R)/data/scan%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --scan $(SCAN1) -o $@
+$(R)/data/scanmass%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --scan beta1_mass=0.78:0.80:201 -o $@
+$(R)/data/scanfine%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --constants authors --scan beta1=0.7920:0.7940:201 -o $@
+$(R)/data/scanfinemass%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --constants authors --scan beta1_mass=0.7920:0.7940:201 -o $@
+$(R)/data/b2scan%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --scan beta1=0.793:0.793:1 --scan beta2=0.5687:0.5690:301 -o $@
+$(R)/data/acheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --constants authors -o $@
+$(R)/data/rcheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --constants authors --with-printed-rates -o $@
+$(R)/data/pcheck%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) check $< paper/case$*.printed --with-printed-rates -o $@
+$(R)/data/scan%total.tsv: $(foreach k,$(PCASES),$(R)/data/scan%$(k).tsv) scripts/scan_total.py
+	$(PY) scripts/scan_total.py $(filter %.tsv,$^) > $@.tmp && mv $@.tmp $@
+$(R)/data/scantotal.tsv: $(PCASES:%=$(R)/data/scan%.tsv) scripts/scan_total.py
+	$(PY) scripts/scan_total.py $(filter %.tsv,$^) > $@.tmp && mv $@.tmp $@
+FORENSICDATA := $(foreach p,check acheck rcheck pcheck,$(PCASES:%=$(R)/data/$(p)%.tsv)) $(R)/data/b2scan1.tsv \
+          $(R)/data/b2scan2.tsv $(foreach t,scan scanmass scanfine scanfinemass,$(R)/data/$(t)total.tsv)
+$(R)/tex/forensics.tex: $(FORENSICDATA) scripts/forensics_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/forensics_tables.py $(R)/data > $@.tmp && mv $@.tmp $@
+$(R)/fig/scan.tex: $(R)/data/scantotal.tsv $(R)/data/scanmasstotal.tsv figures/scan.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "all='$<'; mass='$(R)/data/scanmasstotal.tsv'; out='$@'; \
+	  lo=$$(sed -n 's/^# window \([^ ]*\) .*/\1/p' $<); hi=$$(sed -n 's/^# window [^ ]* \([^ ]*\) .*/\1/p' $<)" figures/scan.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
 
 report.pdf: $(REPORTTEX) $(FRAGS) $(FIGS) | deps-report
 	@mkdir -p $(R)/latex
