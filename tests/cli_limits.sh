@@ -107,3 +107,5 @@ sed "s/^r_v = .*/r_v = 59.99948785/; s/^length_ratio = .*/length_ratio = 3.25/" 
 h=$("$S" solve "$T/r.ini" 2>/dev/null | sed -n 2,3p)
 echo "$h" | grep -qF 'r_v = 59.99948785' && echo "$h" | grep -qF 'ε_l = 3.25' && ok "header: r_v = 59.99948785 and ε_l = 3.25 as written, not 59.9995 and 3.2" "no silent rounding" \
     || bad "header inputs" "no silent rounding" "$h"
+"$S" solve "$T/r.ini" --format tex 2>/dev/null | grep -qF 'r_v=59.99948785$' && ok "tex parameters: r_v = 59.99948785 as written, not 59.9995" "no silent rounding" \
+    || bad "tex parameters" "no silent rounding" "$("$S" solve "$T/r.ini" --format tex 2>/dev/null | grep -o 'r_v=[^$]*')"
