@@ -48,8 +48,14 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err)
         return sv_fail(err, NULL, 0, "--vary", "'%s' is not KEY=FROM:TO:N", spec);
     memcpy(v->key, spec, (size_t)(eq - spec));
     const sv_case_key *k = sv_case_key_find(v->key);
-    if (!k)
-        return sv_fail(err, NULL, 0, "--vary", "unknown key '%s' (a case-file key such as delta_theta, r_v, length_ratio, delta_alpha)", v->key);
+    if (!k) {
+        char keys[400] = "";
+        for (int i = 0; i < SV_NCASEKEYS; i++) {
+            size_t l = strlen(keys);
+            snprintf(keys + l, sizeof keys - l, "%s%s", i ? ", " : "", sv_case_keys[i].name);
+        }
+        return sv_fail(err, NULL, 0, "--vary", "unknown key '%s' (a case-file key: %s)", v->key, keys);
+    }
     v->angle = k->unit == SV_UNIT_ANGLE;
     const char *c1 = strchr(eq + 1, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
     if (!c1 || !c2 || strchr(c2 + 1, ':'))
