@@ -276,6 +276,51 @@ $(R)/fig/validity.tex: $(R)/data/sweep_rv.tsv $(R)/data/sweep_el.tsv $(R)/data/m
 	@mkdir -p $(dir $@)
 	gnuplot -e "rv='$(R)/data/sweep_rv.tsv'; el='$(R)/data/sweep_el.tsv'; mrv='$(R)/data/marks_rv.tsv'; mel='$(R)/data/marks_el.tsv'; res='$(R)/data/resonance.tsv'; out='$@'" figures/validity.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
+# the pictures of the method (Section 5): Case 1's free modes, slew profile; all cases' frequencies
+$(R)/data/solve%.json: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --format json -o $@ 2>/dev/null
+$(R)/data/slewspan%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --to slew --points 801 --format tsv -o $@ 2>/dev/null
+$(R)/data/modes1.tsv: $(R)/data/solve1.json $(R)/data/slewspan1.tsv scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py modal $^ > $@.tmp && mv $@.tmp $@
+$(R)/data/slewprofile1.tsv: $(R)/data/solve1.json scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py slew $< > $@.tmp && mv $@.tmp $@
+$(R)/data/freqs.tsv: $(CASES:%=$(R)/data/solve%.json) scripts/case_pictures.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/case_pictures.py freqs $(CASES:%=$(R)/data/solve%.json) > $@.tmp && mv $@.tmp $@
+$(R)/fig/modes.tex: $(R)/data/modes1.tsv figures/modes.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/modes.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/slew.tex: $(R)/data/slewprofile1.tsv figures/slew.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'; dt=10" figures/slew.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/freqs.tex: $(R)/data/freqs.tsv figures/freqs.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/freqs.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/fig/spacecraft.tex: figures/spacecraft.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "out='$@'" figures/spacecraft.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
+$(R)/data/warmup.tsv: $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) warmup -o $@
+$(R)/data/warmup.json: $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) warmup --format json -o $@
+$(R)/tex/warmup.tex: $(R)/data/warmup.json scripts/report_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/report_tables.py warmup $< > $@.tmp && mv $@.tmp $@
+$(R)/fig/warmup.tex: $(R)/data/warmup.tsv figures/warmup.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'" figures/warmup.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
 $(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "data='$<'; out='$@'" figures/workprec.gp
