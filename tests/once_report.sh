@@ -62,7 +62,7 @@ grep -qF "References" "$T/r.txt" && grep -qF "Butenin" "$T/r.txt" && grep -qF "G
 n=$(grep -c '^Overfull' "$log")
 [ "$n" = 0 ] && ok "no overfull boxes in the LaTeX log" "issue 13 layout" || bad "overfull boxes" "issue 13 layout" "$n: $(grep -m2 -A1 '^Overfull' "$log" | tr '\n' ' ')"
 grep -q '¡' "$T/r.txt" && bad "no '¡' (a < in OT1 roman)" "issue 13" "found" || ok "no '¡' in the PDF text (< typeset as math)" "issue 13"
-grep -q '^1 *Verdict' "$T/r.txt" && grep -qE 'distinct (computed )?quantities' "$T/r.txt" \
+grep -q '^1 *Verdict' "$T/r.txt" && tr '\n' ' ' < "$T/r.txt" | grep -qE 'computed numbers +(remain|counted once)' \
     && ok "the first section is the Verdict, with the honest count" "issue 13" || bad "verdict section" "issue 13" "missing"
 grep -qF "The warm-up" "$T/r.txt" && [ -s "$T/a/build/report/fig/warmup.pdf" ] \
     && ok "the warm-up figure (slewvop warmup) is in the PDF" "issue 13" || bad "warm-up figure" "issue 13" "missing"
