@@ -19,6 +19,15 @@ static double clk(clockid_t id)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* a call that must succeed: else the message and exit status 1 */
+#define MUST(call, err)                                       \
+    do {                                                      \
+        if (call) {                                           \
+            fprintf(stderr, "bench: %s\n", (err).msg);         \
+            return 1;                                         \
+        }                                                     \
+    } while (0)
+
 int main(void)
 {
     sv_init();
@@ -38,7 +47,7 @@ int main(void)
             }
             double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
             sv_integ_opts ref = {.stepper = "rkck", .tol = 1e-13, .max_steps = 0};
-            sv_integrate(&c, &ref, t, 2, yr, NULL, &e);
+            MUST(sv_integrate(&c, &ref, t, 2, yr, NULL, &e), e);
             sv_integ_opts o = {.stepper = steppers[s], .tol = SV_DEFAULT_TOL, .max_steps = 0};
             sv_integ_stats st;
             const int reps = 20;
@@ -62,10 +71,10 @@ int main(void)
     {
         sv_case c1;
         sv_error e1;
-        sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c1, &e1);
+        MUST(sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c1, &e1), e1);
         double t[2] = {0, 2 * M_PI}, y[2][4], yr[2][4];
         sv_integ_opts ref = {.stepper = "rkck", .tol = 1e-13, .max_steps = 0};
-        sv_integrate(&c1, &ref, t, 2, yr, NULL, &e1);
+        MUST(sv_integrate(&c1, &ref, t, 2, yr, NULL, &e1), e1);
         printf("work-precision, case 1, one orbit:\n%-8s %7s %9s %10s %12s\n", "stepper", "tol", "rhs", "cpu_ms", "end_err");
         for (int st = 0; st < 3; st++)
             for (int ex = 6; ex <= 12; ex++) {
@@ -73,7 +82,7 @@ int main(void)
                 sv_integ_stats ss;
                 double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
                 for (int r = 0; r < 10; r++)
-                    sv_integrate(&c1, &o, t, 2, y, &ss, &e1);
+                    MUST(sv_integrate(&c1, &o, t, 2, y, &ss, &e1), e1);
                 double ms = (clk(CLOCK_PROCESS_CPUTIME_ID) - t0) / 10 * 1e3;
                 printf("%-8s %7.0e %9lu %10.3f %12.2e\n", steppers[st], o.tol, ss.evals, ms,
                        fmax(fabs(y[1][0] - yr[1][0]), fabs(y[1][2] - yr[1][2])));
@@ -82,22 +91,22 @@ int main(void)
     /* one solve */
     sv_case c;
     sv_error e;
-    sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e);
+    MUST(sv_case_read("cases/case1.ini", SV_RAD_PAPER, &c, &e), e);
     static sv_solution sol;
     double t0 = clk(CLOCK_PROCESS_CPUTIME_ID);
     for (int r = 0; r < 50; r++)
-        sv_solve(&c, NULL, &sol, &e);
+        MUST(sv_solve(&c, NULL, &sol, &e), e);
     printf("solve (all coefficients of (17)-(53)), case 1: %.3f ms CPU\n", (clk(CLOCK_PROCESS_CPUTIME_ID) - t0) / 50 * 1e3);
     /* sweep throughput */
     sv_vary v[2];
-    sv_vary_parse("delta_theta=5deg:10deg:40", &v[0], &e);
-    sv_vary_parse("r_v=60:120:40", &v[1], &e);
+    MUST(sv_vary_parse("delta_theta=5deg:10deg:40", &v[0], &e), e);
+    MUST(sv_vary_parse("r_v=60:120:40", &v[1], &e), e);
     for (int jobs = 1; jobs <= 2; jobs++) {
         sv_buf b;
         sv_buf_init(&b);
         double w0 = clk(CLOCK_MONOTONIC);
         long coarse;
-        sv_sweep(&c, SV_RAD_PAPER, SV_FORM_PAPER, v, 2, 0, jobs, 0, &b, &coarse, &e);
+        MUST(sv_sweep(&c, SV_RAD_PAPER, SV_FORM_PAPER, v, 2, 0, jobs, 0, &b, &coarse, &e), e);
         double wall = clk(CLOCK_MONOTONIC) - w0;
         printf("sweep 40 x 40 around case 1, -j %d: %.2f s wall, %.0f points/s (100 x 100: %.1f s)\n", jobs, wall,
                1600 / wall, wall * 10000 / 1600);

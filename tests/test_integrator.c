@@ -121,12 +121,12 @@ int main(void)
     }
 
     /* Delta alpha = 0, starting at the equilibrium: stays at rest */
-    sv_case_read("cases/case6.ini", SV_RAD_EXACT, &c, &e);
+    check_rc("read case6", sv_case_read("cases/case6.ini", SV_RAD_EXACT, &c, &e), e.msg);
     c.dalpha = 0;
     sv_model m;
     sv_model_init(&m, &c);
     double pe, ue;
-    sv_eom_equilibrium(&m, 0, 0, &pe, &ue, &e);
+    check_rc("case6 with Delta alpha = 0: the equilibrium of (14)-(15)", sv_eom_equilibrium(&m, 0, 0, &pe, &ue, &e), e.msg);
     c.psi_init = pe; c.u_init = ue; c.dpsi_init = c.du_init = 0;
     run(&c, "rk8pd", 1e-10, 2 * M_PI, y, t);
     double dev = 0;

@@ -87,9 +87,11 @@ int main(void)
         for (int n = 1; n <= (kind == SV_EOM_FULL ? 4 : 1); n++) {
             sv_stated s;
             sv_case c6;
-            sv_case_read("cases/case6.ini", SV_RAD_EXACT, &c6, &e);
+            if (check_rc("read case6", sv_case_read("cases/case6.ini", SV_RAD_EXACT, &c6, &e), e.msg))
+                continue;
             c6.u_init = 0.05; c6.du_init = 0.3;
-            sv_stated_init(&s, &c6, kind, n, &e);
+            if (check_rc("the stated model of case6", sv_stated_init(&s, &c6, kind, n, &e), e.msg))
+                continue;
             enum { NP = 41 };
             double th[NP], *y = malloc(NP * (2 + 2 * n) * sizeof *y);
             for (int j = 0; j < NP; j++)

@@ -77,7 +77,8 @@ int main(void)
         char path[64];
         snprintf(path, sizeof path, "cases/case%d.ini", k);
         sv_case c;
-        sv_case_read(path, SV_RAD_PAPER, &c, &e);
+        if (check_rc(path, sv_case_read(path, SV_RAD_PAPER, &c, &e), e.msg))
+            continue;
         c.r_v = 1e4;
         if (sv_solve(&c, NULL, &s, &e)) {
             printf("FAIL case %d r_v = 1e4 solves: %s [issue 9]\n", k, e.msg);

@@ -18,11 +18,11 @@ int main(void)
     check_rel("gamma' over one period = 3 eps beta A0^2/(8 omega)", dg, 3 * p.eps * p.beta / 8, 1e-10, "idem");
     /* the integrands have period pi in tau: half a period averages the same */
     double dah, dgh;
-    sv_warmup_rates(&p, M_PI / p.omega, &dah, &dgh, &e);
+    check_rc("rates over half a period", sv_warmup_rates(&p, M_PI / p.omega, &dah, &dgh, &e), e.msg);
     check_rel("A' over half a period = over a period", dah, da, 1e-10, "cos^2, sin^4 have period pi");
     /* a short window is not the average over the phase: 4 % of a period from x(0) = 1, x'(0) = 0 */
     double das, dgs;
-    sv_warmup_rates(&p, 0.04 * 2 * M_PI / p.omega, &das, &dgs, &e);
+    check_rc("rates over 4 % of a period", sv_warmup_rates(&p, 0.04 * 2 * M_PI / p.omega, &das, &dgs, &e), e.msg);
     char what[160];
     snprintf(what, sizeof what, "A' = %.4g over the window, %.4g over a period: they differ by more than half", das, da);
     check_true("A' over 4 % of a period is not the period average", fabs(das - da) > 0.5 * fabs(da),
@@ -43,9 +43,9 @@ int main(void)
     q = p;
     q.mu = 0;
     double t2[2] = {0, 12}, x2[2];
-    sv_warmup_numerical(&q, t2, 2, x2, &e);
+    check_rc("undamped Duffing to t = 12", sv_warmup_numerical(&q, t2, 2, x2, &e), e.msg);
     double h = 1e-4, t3[3] = {0, 12 - h, 12 + h}, x3[3];
-    sv_warmup_numerical(&q, t3, 3, x3, &e);
+    check_rc("undamped Duffing around t = 12", sv_warmup_numerical(&q, t3, 3, x3, &e), e.msg);
     double v = (x3[2] - x3[1]) / (2 * h);
     double E0 = 0.5 * q.x0 * q.x0 + q.eps * q.beta * pow(q.x0, 4) / 4;
     double E1 = 0.5 * v * v + 0.5 * x2[1] * x2[1] + q.eps * q.beta * pow(x2[1], 4) / 4;
