@@ -74,7 +74,8 @@ declare -A want=(
  [huge]=": file too large" [longline]=":2: line longer than" [dir]=": is a directory"
 )
 # each command, with what it needs besides the case file
-cmds=("integrate" "solve" "analytic" "compare" "trace" "check @ paper/case1.printed" "sweep @ --vary r_v=60:61:2")
+cmds=("integrate" "solve" "analytic" "compare" "trace" "check @ paper/case1.printed" "sweep @ --vary r_v=60:61:2"
+      "params" "frequencies" "solve @ --model derived")
 for name in $(printf '%s\n' "${!want[@]}" | sort); do
     f="$T/$name.ini"
     for c in "${cmds[@]}"; do
@@ -101,7 +102,7 @@ fi
 [ $rc -ne 0 ] && [ ! -s "$T/so" ] && grep -qF "slewvop: $T/no/such/dir/out: cannot create a temporary file beside it" "$T/se" \
     && ok "-o into a missing folder" "issue 6 error contract" || bad "-o missing folder" "issue 6" "rc=$rc $(cat "$T/se")"
 # bad flags, for every command
-for c in integrate solve analytic compare trace; do
+for c in integrate solve analytic compare trace params frequencies; do
     expect_error "$c: unknown option" "$c: unknown option '--frobnicate'" $c "$G" --frobnicate
     expect_error "$c: extra argument" "$c: unexpected argument 'extra'" $c "$G" extra
     expect_error "$c: --radians bad" "$c: --radians: 'grads' is not paper or exact" $c "$G" --radians grads
