@@ -84,7 +84,7 @@ FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%
           $(R)/tex/accuracy.tex $(R)/tex/errata.tex $(R)/tex/versions.tex $(R)/tex/trace1.tex \
           $(R)/tex/exact1.tex $(R)/tex/exactcheck1.tex $(R)/tex/flips1.tex $(R)/tex/derivsummary.tex \
           $(R)/tex/claimsnum.tex $(R)/tex/budget.tex $(R)/tex/improvedacc.tex \
-          $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/claimfit.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
+          $(R)/tex/provenance.tex $(R)/tex/verdict.tex $(R)/tex/matrix.tex $(R)/tex/warmup.tex \
           $(foreach k,1 2 3 4 5,$(R)/tex/exercise$(k).tex)
 # issue 10 (report/forensics.tex): the beta1 scan figure and its numbers
 FIGS   += $(R)/fig/scan.tex
@@ -152,12 +152,6 @@ $(R)/tex/errata.tex: paper/errata.tsv report/errata_math.tsv scripts/report_tabl
 $(R)/data/checkauthors%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) check $< paper/case$*.printed --radians paper --constants authors -o $@ || true
-$(R)/data/compareorbit%.json: cases/case%.ini $(SV)
-	@mkdir -p $(dir $@)
-	$(SV) compare $< --format json --to orbit -o $@ 2>/dev/null
-$(R)/tex/claimfit.tex: $(CASES:%=$(R)/data/compare%.json) $(CASES:%=$(R)/data/compareorbit%.json) scripts/report_tables.py
-	@mkdir -p $(dir $@)
-	$(PY) scripts/report_tables.py claimfit $(CASES:%=$(R)/data/compare%.json) -- $(CASES:%=$(R)/data/compareorbit%.json) > $@.tmp && mv $@.tmp $@
 $(R)/tex/verdict.tex: $(PCASES:%=$(R)/data/check%.tsv) $(PCASES:%=$(R)/data/checkauthors%.tsv) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py verdict $(PCASES:%=$(R)/data/check%.tsv) -- $(PCASES:%=$(R)/data/checkauthors%.tsv) > $@.tmp && mv $@.tmp $@
