@@ -33,3 +33,13 @@ expect_error "solve does not take --points" "solve: unknown option '--points'" s
 msg=$("$S" sweep cases/case1.ini --vary nope=1:2:3 2>&1 >/dev/null)
 [ "$msg" = "slewvop: --vary: unknown key 'nope' (a case-file key: epsilon, length_ratio, r_v, J01, J02, J03, alpha0, delta_alpha, delta_theta, psi, dpsi, u, du)" ] \
     && ok "sweep --vary unknown key lists the 13 keys of the table" "casekeys" || bad "--vary key list" "casekeys" "$msg"
+# no exit() outside main: no object of the library calls exit, _Exit, abort
+# (the CLI returns its status to main; errors travel as sv_error)
+O=$(dirname "$S")/obj
+if command -v nm >/dev/null && ls "$O"/*.o >/dev/null 2>&1; then
+    calls=$(for o in "$O"/*.o; do [ "$(basename "$o")" = main.o ] && continue; nm -u "$o" | grep -wE 'exit|_exit|_Exit|quick_exit|abort' | sed "s|^|$(basename "$o"): |"; done)
+    [ -z "$calls" ] && ok "no library object calls exit or abort ($(ls "$O"/*.o | wc -l) objects)" "issue 9: no exit() outside main" \
+        || bad "exit outside main" "issue 9" "$calls"
+else
+    bad "exit outside main" "issue 9" "nm or $O/*.o missing"
+fi
