@@ -202,6 +202,14 @@ int sv_check(const sv_solution *s, const sv_printed *p, const sv_ledger *L, cons
                     /* not identified: each number is unexplained unless a ledger row names it */
                     snprintf(nm, sizeof nm, "%s.unidentified", base);
                     add_row(o, L, tag, nm, t->has_sin ? &t->freq : &t->coef, HUGE_VAL, t->line);
+                    /* and every other number of the term, so that none goes unlisted */
+                    const struct { const char *slot; const sv_pnum *n; } rest[] = {
+                        {"coef", t->has_sin ? &t->coef : NULL}, {"slope", &t->slope}, {"amp", &t->amp}, {"phase", &t->phase}};
+                    for (size_t r = 0; r < sizeof rest / sizeof rest[0]; r++)
+                        if (rest[r].n && rest[r].n->present) {
+                            snprintf(nm, sizeof nm, "%s.unidentified.%s", base, rest[r].slot);
+                            add_row(o, L, tag, nm, rest[r].n, HUGE_VAL, t->line);
+                        }
                     continue;
                 }
                 if (strcmp(mode, "const") == 0) {

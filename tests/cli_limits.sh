@@ -25,6 +25,13 @@ rows=$(grep -vc '^#' "$T/c.tsv"); n=$(sed -n 's/^# summary [^:]*: \([0-9]*\) num
 [ "$rows" = "$n" ] && [ "$rows" -ge 160 ] && ok "check: 32 printed terms x 5 numbers: $rows rows, all counted ($n)" "no fixed 128-row table" \
     || bad "check rows" "no fixed table" "rows $rows, summary '$n' $(cat "$T/se")"
 
+# an unidentified term: each of its 5 numbers is a row (none goes unlisted)
+printf '[during]\npsi = 0.0216(0.0297θ + 0.0639) sin(99.4669θ + 2.9826)\n' > "$T/unid.printed"
+"$S" check cases/case1.ini "$T/unid.printed" --ledger "$T/empty.tsv" > "$T/c.tsv" 2>/dev/null
+got=$(awk -F'\t' '$1 ~ /unidentified/ {printf "%s ", $2}' "$T/c.tsv")
+[ "$got" = "99.4669 0.0216 0.0297 0.0639 2.9826 " ] && ok "check: an unidentified term lists all 5 of its numbers, UNEXPLAINED" "every number checked" \
+    || bad "unidentified numbers" "every number checked" "'$got'"
+
 # --- printed numbers: a double must hold them; nan/inf never printed
 z=$(printf '0%.0s' $(seq 400))
 printf '[header]\nepsilon = 0.02%s\n' "$z" > "$T/long.printed"
