@@ -19,6 +19,31 @@ typedef struct {
 enum { S_CASE, S_SPACECRAFT, S_SLEW, S_INITIAL, S_PHYSICAL, S_N };
 static const char *sections[S_N] = {"case", "spacecraft", "slew", "initial", "physical"};
 
+/* The offset of the first byte of s that is not part of a well-formed UTF-8
+   sequence (no overlong forms, surrogates or code points past U+10FFFF),
+   or -1 when s is valid. */
+static long utf8_invalid_at(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    for (long i = 0; p[i];) {
+        unsigned c = p[i];
+        int n = c < 0x80 ? 0 : (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : -1;
+        if (n < 0)
+            return i;
+        unsigned cp = n == 0 ? c : n == 1 ? c & 0x1F : n == 2 ? c & 0x0F : c & 0x07;
+        for (int k = 1; k <= n; k++) {
+            if ((p[i + k] & 0xC0) != 0x80)
+                return i;
+            cp = cp << 6 | (p[i + k] & 0x3F);
+        }
+        static const unsigned least[4] = {0, 0x80, 0x800, 0x10000};
+        if (cp < least[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+            return i;
+        i += n + 1;
+    }
+    return -1;
+}
+
 static char *trim(char *s)
 {
     while (*s == ' ' || *s == '\t')
@@ -205,6 +230,10 @@ int sv_case_parse(const char *name, const char *text, size_t len, sv_radians_mod
             if (title_line)
                 return sv_fail(err, name, lineno, key, "duplicate key (first at line %d)", title_line);
             title_line = lineno;
+            long bad_at = utf8_invalid_at(val);
+            if (bad_at >= 0)
+                return sv_fail(err, name, lineno, key, "not valid UTF-8 (byte 0x%02x at column %ld)",
+                               (unsigned char)val[bad_at], bad_at + 1);
             /* cut at the length limit on a character boundary: the title
                stays valid UTF-8 (no lead byte without its continuation) */
             size_t tl = strlen(val);

@@ -12,8 +12,9 @@
  * Comments start with ';' or '#'.  Every key except title is required
  * (in [physical] one of EI, clamped_frequency; not both sections).
  * Unknown sections or keys, duplicates, empty values, trailing garbage,
- * non-finite numbers, missing or wrong units and out-of-range values are
- * errors "FILE:LINE: KEY: reason".  Degree values are converted with
+ * non-finite numbers, missing or wrong units, out-of-range values and a
+ * title that is not valid UTF-8 are errors "FILE:LINE: KEY: reason".  A title
+ * longer than SV_TITLE_MAX - 1 bytes is cut on a character boundary.  Degree values are converted with
  * sv_deg_to_rad(mode).  Returns 0 on success, -1 with err filled. */
 #ifndef SV_CASEINI_H
 #define SV_CASEINI_H

@@ -104,6 +104,9 @@ sed "s/^title = .*/title = $t/" cases/case1.ini > "$T/t.ini"
 "$PY" -c "import json,sys; d=json.load(open(sys.argv[1], encoding='utf-8')); sys.exit(0 if d['title'] == 'a'*254 else 1)" "$T/t.json" 2>/dev/null \
     && ok "a 256-byte title ending in é: cut before the é, valid UTF-8" "title limit" || bad "title utf-8" "title limit" "$(head -c 300 "$T/t.json" | tail -c 40 | od -c | head -2)"
 
+printf '[case]\ntitle = caf\xe9\n' > "$T/l1.ini"; grep -v '^title\|^\[case\]' cases/case1.ini >> "$T/l1.ini"
+expect_error "a Latin-1 title is an error, not invalid UTF-8 in the JSON" "$T/l1.ini:2: title: not valid UTF-8 (byte 0xe9 at column 4)" solve "$T/l1.ini"
+
 # --- the paper header: exact where it can be, marked where it rounds
 "$S" solve cases/case8.ini 2>/dev/null | sed -n 2p | grep -qF 'ψ(0) ≈ 5.7°' && ok "header: psi = 0.1 rad is printed 'ψ(0) ≈ 5.7°'" "no silent rounding" \
     || bad "header approx" "no silent rounding" "$("$S" solve cases/case8.ini 2>/dev/null | sed -n 2p)"
