@@ -15,6 +15,7 @@ LIBOBJ      := $(LIBSRC:src/%.c=$(BUILD)/obj/%.o)
 LIBOBJ_SAN  := $(LIBSRC:src/%.c=$(BUILD)/asan/obj/%.o)
 TESTS       := $(TESTSRC:tests/%.c=$(BUILD)/tests/%)
 TESTS_SAN   := $(TESTSRC:tests/%.c=$(BUILD)/asan/tests/%)
+DERIVE      := $(BUILD)/derive/derive.log
 
 .PHONY: FORCE all deps deps-report deps-fuzz check test bench report clean fuzz memcheck
 .DELETE_ON_ERROR:
@@ -53,12 +54,21 @@ $(BUILD)/bench: tests/bench.c $(LIBOBJ)
 
 # make check: the plain suite (no sanitizers, no report) for everyday work,
 # well under a minute; ends "N passed, N failed".
-check: $(BUILD)/slewvop $(TESTS)
+check: $(BUILD)/slewvop $(TESTS) $(DERIVE)
 	@tests/run.sh --plain $(BUILD)
 
 # make test: the whole suite, then again under ASan/UBSan; ends "N passed, N failed".
-test: deps-report $(BUILD)/slewvop $(TESTS) $(BUILD)/asan/slewvop $(TESTS_SAN)
+test: deps-report $(BUILD)/slewvop $(TESTS) $(BUILD)/asan/slewvop $(TESTS_SAN) $(DERIVE)
 	@tests/run.sh $(BUILD) $(BUILD)/asan
+
+# derive/: the SymPy derivation of the stated model (issue 11).  Its log holds
+# PASS/FAIL lines (tests/once_derive.sh counts them); its rhs_*.tsv feed
+# tests/test_derive.c.  A crash leaves a log without the summary line.
+$(DERIVE): derive/derive.py derive/expected_comparison.txt
+	@mkdir -p $(dir $@)
+	@echo "derive/derive.py (SymPy; about 30 s of CPU)"
+	@/usr/bin/python3 derive/derive.py --out $(dir $@) > $@.tmp 2>$(dir $@)stages.log || true
+	@mv $@.tmp $@
 
 bench: $(BUILD)/bench $(BUILD)/slewvop
 	@$(BUILD)/bench | tee $(BUILD)/bench.txt

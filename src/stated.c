@@ -154,7 +154,10 @@ double sv_stated_jacobi(const sv_stated *s, double a, const double *y)
     double I = s->J03 + s->mu + 2 * t.E + t.D;
     double T = 0.5 * I * om * om + om * Gu + 0.5 * uKu;
     double ppsi = I * om + Gu;
-    double V = 0.75 * (s->J01 - s->J02) * cos(2 * psi) - 0.75 * (t.S11 - t.S22) * cos(2 * phi)
+    /* (5) for the body: -1/2 (tr J0 - 3 i.J0.i), i = (cos psi, -sin psi, 0) */
+    double cp = cos(psi), sp = sin(psi);
+    double V = -0.5 * (s->J01 + s->J02 + s->J03) + 1.5 * (s->J01 * cp * cp + s->J02 * sp * sp)
+             - 0.75 * (t.S11 - t.S22) * cos(2 * phi)
              + 1.5 * t.S12 * sin(2 * phi) - 0.25 * (t.S11 + t.S22)
              + 0.5 * s->e * s->el * s->el * s->c * s->c * Vs;
     return dpsi * ppsi + pu - T + V;

@@ -58,7 +58,8 @@ void sv_stated_parts(const sv_stated *s, double a, double da, double dda, const 
 int sv_stated_acc(const sv_stated *s, double a, double da, double dda, const double *y, double *acc);
 
 /* The Jacobi integral h = sum q' dL/dq' - L at fixed alpha = a (after the
- * slew the equations are autonomous and h is constant), over m0 L^2 Omega^2. */
+ * slew the equations are autonomous and h is constant), over m0 L^2 Omega^2;
+ * V with the body's constant (J01 + J02)/4 - J03/2 of (5) included. */
 double sv_stated_jacobi(const sv_stated *s, double a, const double *y);
 
 #endif

@@ -1,0 +1,13 @@
+#!/bin/bash
+# once_derive.sh -- the SymPy derivation of the stated model (derive/derive.py,
+# run by make test into build/derive/): its own checks (pin offset, c = 1/2,
+# (13)'s scaling, r_v, eps3, eps4, C12(alpha), the inertial-frame check of T
+# and V, the Jacobi integral) and the comparison with (12)-(13), which must
+# equal derive/expected_comparison.txt.  Prints the log's PASS/FAIL lines.
+cd "$(dirname "$0")/.." || exit 1
+. tests/lib.sh
+L=build/derive/derive.log
+if [ ! -s "$L" ]; then bad "derive/derive.py ran" "make test" "no $L"; exit 1; fi
+grep -E '^(PASS|FAIL) ' "$L"
+if grep -q '^derive.py: [0-9]* passed, 0 failed$' "$L"; then ok "derive/derive.py finished" "derive.log"
+else bad "derive/derive.py finished" "derive.log" "no clean summary line; see build/derive/stages.log"; fi

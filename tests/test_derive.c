@@ -1,0 +1,111 @@
+/* test_derive -- the C right-hand sides against the SymPy derivation.
+ *
+ * derive/derive.py (run by make check/test before the tests) writes
+ * build/derive/rhs_{paper,derived,full,full2}.tsv: >= 1000 random states
+ * (parameters, alpha, alpha', alpha'', psi, psi', u_j, u_j') with the
+ * accelerations SymPy's equations give, and the Jacobi integral at fixed
+ * alpha.  Here the same states go through src/eom.c (paper: (12)-(13) as
+ * transcribed) and src/stated.c (derived, full with 1 and 2 modes): the
+ * largest difference, relative to the state's largest acceleration, must be
+ * <= 1e-12; the Jacobi integral likewise, relative to its terms' scale. */
+#include "check.h"
+#include "eom.h"
+#include "stated.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DIR "build/derive/"
+
+static void run(const char *file, sv_eom_kind kind, int n)
+{
+    char path[256], line[4096], name[256];
+    snprintf(path, sizeof path, DIR "%s", file);
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        printf("FAIL %s: cannot open %s (derive/derive.py writes it; make check runs it) [setup]\n", file, path);
+        return;
+    }
+    const int ncol = 11 + 2 * n + (n + 1) + 1;
+    long rows = 0;
+    double worst = 0, worst_h = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#')
+            continue;
+        double v[32];
+        int k = 0;
+        char *p = line, *end;
+        while (k < ncol) {
+            v[k] = strtod(p, &end);
+            if (end == p)
+                break;
+            p = end;
+            k++;
+        }
+        if (k != ncol) {
+            printf("FAIL %s: row %ld has %d columns, want %d [setup]\n", file, rows + 1, k, ncol);
+            fclose(f);
+            return;
+        }
+        sv_case c;
+        memset(&c, 0, sizeof c);
+        c.eps = v[0]; c.eps_l = v[1]; c.r_v = v[2]; c.J01 = v[3]; c.J02 = v[4]; c.J03 = v[5];
+        double a = v[6], da = v[7], dda = v[8], y[SV_STATE_MAX], acc[SV_MODES_MAX + 1];
+        for (int i = 0; i < 2 + 2 * n; i++)
+            y[i] = v[9 + i];
+        const double *ref = v + 11 + 2 * n;
+        int rc;
+        sv_stated s;
+        if (kind == SV_EOM_PAPER) {
+            sv_model m;
+            sv_model_init(&m, &c);
+            double M[2][2], R[2];
+            sv_eom_slew_parts(&m, a, da, dda, y, M, R);
+            double det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+            acc[0] = (-R[0] * M[1][1] + R[1] * M[0][1]) / det;
+            acc[1] = (-R[1] * M[0][0] + R[0] * M[1][0]) / det;
+            rc = 0;
+        } else {
+            sv_error e;
+            if (sv_stated_init(&s, &c, kind, n, &e)) {
+                printf("FAIL %s: %s [setup]\n", file, e.msg);
+                fclose(f);
+                return;
+            }
+            rc = sv_stated_acc(&s, a, da, dda, y, acc);
+        }
+        double scale = 0, d = 0;
+        for (int i = 0; i <= n; i++)
+            scale = fmax(scale, fabs(ref[i]));
+        for (int i = 0; i <= n; i++)
+            d = fmax(d, fabs(acc[i] - ref[i]));
+        if (rc || !(d <= 1e300))
+            d = HUGE_VAL;
+        worst = fmax(worst, d / scale);
+        if (kind != SV_EOM_PAPER) {
+            double h = sv_stated_jacobi(&s, a, y), href = ref[n + 1];
+            /* scale: the size of the integral's kinetic and strain parts */
+            double hs = fabs(href) + c.eps * c.eps_l * c.eps_l * (1 + c.r_v * c.r_v) + 1;
+            worst_h = fmax(worst_h, fabs(h - href) / hs);
+        }
+        rows++;
+    }
+    fclose(f);
+    snprintf(name, sizeof name, "%s model, %d mode(s): states from derive/derive.py", sv_eom_kind_name(kind), n);
+    check_report(rows >= 1000, name, "issue 11", "%ld states (>= 1000)", rows);
+    snprintf(name, sizeof name, "%s model, %d mode(s): accelerations = SymPy's, relative to the largest", sv_eom_kind_name(kind), n);
+    check_abs(name, worst, 0, 1e-12, kind == SV_EOM_PAPER ? "(12)-(13) as transcribed in derive.py" : "the Lagrange equations in derive.py");
+    if (kind != SV_EOM_PAPER) {
+        snprintf(name, sizeof name, "%s model, %d mode(s): Jacobi integral = SymPy's h = sum q' dL/dq' - L", sv_eom_kind_name(kind), n);
+        check_abs(name, worst_h, 0, 1e-12, "derive.py");
+    }
+}
+
+int main(void)
+{
+    run("rhs_paper.tsv", SV_EOM_PAPER, 1);
+    run("rhs_derived.tsv", SV_EOM_DERIVED, 1);
+    run("rhs_full.tsv", SV_EOM_FULL, 1);
+    run("rhs_full2.tsv", SV_EOM_FULL, 2);
+    return check_done("test_derive");
+}
