@@ -351,7 +351,9 @@ static const char help_sweep[] =
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n"
     "  --form paper|improved  which closed form (see solve --help; default paper)\n"
-    "  --constants printed|authors  as for solve\n";
+    "  --constants printed|authors  as for solve\n"
+    "  --model paper|derived|full  the equations (see compare --help; default\n"
+    "        paper); other than paper, a first line '# model: NAME'\n";
 
 static const char help_frequencies[] =
     "usage: slewvop frequencies CASE.ini [--model paper|derived|full] [--format text|json]\n"
@@ -1009,7 +1011,7 @@ static int cmd_sweep(opts *o)
     sv_buf b;
     sv_buf_init(&b);
     long coarse = 0;
-    if (sv_sweep(&c, o->rad, o->form, v, o->nvary, o->points, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b,
+    if (sv_sweep(&c, o->rad, o->form, o->model, v, o->nvary, o->points, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b,
                  &coarse, &e)) {
         sv_buf_free(&b);
         return report(NULL, &e);
@@ -1118,7 +1120,7 @@ static const command commands[] = {
      "budget CASE.ini      the error budget of the closed form (hand-over, averaging)", help_budget},
     {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form --constants",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
-    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants",
+    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants --model",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"frequencies", cmd_frequencies, 1, "--radians --model --format -o",
      "frequencies CASE.ini after-slew linear frequencies of the exact equations", help_frequencies},

@@ -94,6 +94,7 @@ typedef struct {
     const sv_case *base;
     sv_radians_mode mode;
     sv_form form;
+    sv_eom_kind model;
     const sv_vary *v;
     int nv;
     long points; /* --points, or 0: sv_compare_points with SV_SWEEP_POINTS at least */
@@ -139,8 +140,10 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         return;
     }
     sv_comparison cmp;
-    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0};
-    sv_solve_opts so = {.state = SV_STATE_VELOCITY, .form = x->form};
+    /* --model full: the derived closed form against the full numerics */
+    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0, .model = x->model};
+    sv_solve_opts so = {.state = SV_STATE_VELOCITY, .form = x->form,
+                        .model = x->model == SV_EOM_FULL ? SV_EOM_DERIVED : x->model};
     if (sv_solve(&c, &so, s, &e)) {
         /* the quantity named in the message, without spaces */
         char q[64] = "degenerate";
@@ -180,8 +183,8 @@ static void *worker(void *p)
     return NULL;
 }
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, long points, int jobs,
-             int progress, sv_buf *out, long *coarse, sv_error *err)
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kind model, const sv_vary *v, int nv,
+             long points, int jobs, int progress, sv_buf *out, long *coarse, sv_error *err)
 {
     long total = 1;
     for (int k = 0; k < nv; k++)
@@ -207,7 +210,7 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_v
                                g, v[k].angle ? (v[k].is_deg ? " deg" : " rad") : "", why);
         }
     }
-    sweep_ctx x = {base, mode, form, v, nv, points, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
+    sweep_ctx x = {base, mode, form, model, v, nv, points, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
@@ -226,6 +229,8 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_v
         pthread_join(th[j], NULL);
     if (progress)
         fputc('\n', stderr);
+    if (model != SV_EOM_PAPER) /* the default output stays as it was */
+        sv_buf_printf(out, "# model: %s\n", sv_eom_kind_name(model));
     sv_buf_puts(out, "#");
     for (int k = 0; k < nv; k++)
         sv_buf_printf(out, " %s%s", v[k].key, v[k].angle ? (v[k].is_deg ? "[deg]" : "[rad]") : "");

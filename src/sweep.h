@@ -38,7 +38,10 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err);
 /* Set one case value given in file units (is_deg for angles). */
 int sv_case_set(sv_case *c, const char *key, double value, int is_deg, sv_radians_mode mode, sv_error *err);
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, const sv_vary *v, int nv, long points, int jobs,
-             int progress, sv_buf *out, long *coarse, sv_error *err);
+/* model: the equations of the numerics (params.h); the closed form is the
+   paper's for paper, the derived one for derived and full.  A model other
+   than paper adds a first line '# model: NAME'. */
+int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kind model, const sv_vary *v, int nv,
+             long points, int jobs, int progress, sv_buf *out, long *coarse, sv_error *err);
 
 #endif
