@@ -277,7 +277,15 @@ void sv_tex_number(sv_buf *b, double v, int digits)
     }
 }
 
-static void tnum(sv_buf *b, double v) { sv_tex_number(b, v, 6); }
+/* a coefficient of the tables; below 1e-15 in size it is round-off of a
+   quantity that vanishes (A'* of (52)) and is printed as such */
+static void tnum(sv_buf *b, double v)
+{
+    if (v != 0 && fabs(v) < 1e-15)
+        sv_buf_puts(b, "$|{\\cdot}|<10^{-15}$");
+    else
+        sv_tex_number(b, v, 6);
+}
 
 void sv_print_tex(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
 {
