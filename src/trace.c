@@ -237,6 +237,9 @@ int sv_trace_ex(sv_buf *b, const sv_solution *s, const sv_trace_opts *opt, sv_er
     if (!tex)
         sv_buf_printf(b, "%s\nButenin's method step by step (radians as used: Dtheta = %.10g, Dalpha = %.10g)\n",
                       c->title, c->dtheta, c->dalpha);
+    if (!tex && s->k.set != SV_CONSTS_PRINTED) /* --constants authors; the default output stays as it was */
+        sv_buf_printf(b, "Constants: %s (beta1 = %.4f, beta2 = %.7f; errata row A1)\n", sv_consts_set_name(s->k.set),
+                      s->k.beta1, s->k.beta2);
     if (t.explain && !tex)
         sv_buf_puts(b, "Each step: its formula, its numbers, and a check with the threshold it is judged by.\n");
 
