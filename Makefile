@@ -296,18 +296,18 @@ $(R)/data/slewprofile1.tsv: $(R)/data/solve1.json scripts/case_pictures.py
 $(R)/data/freqs.tsv: $(CASES:%=$(R)/data/solve%.json) scripts/case_pictures.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/case_pictures.py freqs $(CASES:%=$(R)/data/solve%.json) > $@.tmp && mv $@.tmp $@
+# a figure from one data file: $(call gpfig,SCRIPT[,; more=gnuplot settings])
+define gpfig
+	@mkdir -p $(dir $@)
+	gnuplot -e "data='$<'; out='$@'$(2)" $(1)
+	$(call NORMPDF,$(@:.tex=.pdf))
+endef
 $(R)/fig/modes.tex: $(R)/data/modes1.tsv figures/modes.gp | deps-report
-	@mkdir -p $(dir $@)
-	gnuplot -e "data='$<'; out='$@'" figures/modes.gp
-	$(call NORMPDF,$(@:.tex=.pdf))
+	$(call gpfig,figures/modes.gp)
 $(R)/fig/slew.tex: $(R)/data/slewprofile1.tsv figures/slew.gp | deps-report
-	@mkdir -p $(dir $@)
-	gnuplot -e "data='$<'; out='$@'; dt=10" figures/slew.gp
-	$(call NORMPDF,$(@:.tex=.pdf))
+	$(call gpfig,figures/slew.gp,; dt=10)
 $(R)/fig/freqs.tex: $(R)/data/freqs.tsv figures/freqs.gp | deps-report
-	@mkdir -p $(dir $@)
-	gnuplot -e "data='$<'; out='$@'" figures/freqs.gp
-	$(call NORMPDF,$(@:.tex=.pdf))
+	$(call gpfig,figures/freqs.gp)
 $(R)/fig/spacecraft.tex: figures/spacecraft.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "out='$@'" figures/spacecraft.gp
@@ -322,13 +322,9 @@ $(R)/tex/warmup.tex: $(R)/data/warmup.json scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py warmup $< > $@.tmp && mv $@.tmp $@
 $(R)/fig/warmup.tex: $(R)/data/warmup.tsv figures/warmup.gp | deps-report
-	@mkdir -p $(dir $@)
-	gnuplot -e "data='$<'; out='$@'" figures/warmup.gp
-	$(call NORMPDF,$(@:.tex=.pdf))
+	$(call gpfig,figures/warmup.gp)
 $(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
-	@mkdir -p $(dir $@)
-	gnuplot -e "data='$<'; out='$@'" figures/workprec.gp
-	$(call NORMPDF,$(@:.tex=.pdf))
+	$(call gpfig,figures/workprec.gp)
 
 # report/model.tex: the printed, derived and full models compared (issue 11 section 4)
 FRAGS += $(R)/tex/models.tex
