@@ -18,6 +18,7 @@
 #include "compare.h"
 #include "handover.h"
 #include "trace.h"
+#include "truncation.h"
 #include "validity.h"
 #include "printed.h"
 #include "sweep.h"
@@ -354,6 +355,22 @@ static const char help_sweep[] =
     "  --constants printed|authors  as for solve\n"
     "  --model paper|derived|full  the equations (see compare --help; default\n"
     "        paper); other than paper, a first line '# model: NAME'\n";
+
+static const char help_truncation[] =
+    "usage: slewvop truncation CASE.ini [--modes N] [--to END] [--points N]\n"
+    "         [--format text|json] [--radians paper|exact] [-o FILE]\n"
+    "\n"
+    "Section 2 keeps one cantilever mode ('the second mode responds at least two\n"
+    "orders of magnitude less').  Integrates the full stated model (every term\n"
+    "of T and V, derive/README.md) with N = 2..4 modes (default 2; modes 2..N\n"
+    "start at rest) and with one mode, and prints per mode j its after-slew\n"
+    "linear frequency (the model linearised about its exact equilibrium at\n"
+    "alpha_f), its peak |u_j| over [0, END] and the ratio to mode 1, and the\n"
+    "largest change in psi and in the tip deflection over l (u1 - u2 + u3 - u4)\n"
+    "that modes 2..N make.  JSON keys: modes (list of {j, omega, peak, ratio}),\n"
+    "psi_change_max, tip_change_max, omega_p, end, points, model.\n"
+    "  --to END     as for integrate (default twelfth)\n"
+    "  --points N   samples (default: 20 per period of mode N, at least 2001)\n";
 
 static const char help_frequencies[] =
     "usage: slewvop frequencies CASE.ini [--model paper|derived|full] [--format text|json]\n"
@@ -1053,6 +1070,24 @@ static int cmd_frequencies(opts *o)
     return finish(o, &b);
 }
 
+/* ---- truncation ---- */
+
+static int cmd_truncation(opts *o)
+{
+    sv_case c;
+    double end;
+    if (text_json_case(o, &c) || resolve_end(o, &c, &end))
+        return 1;
+    static sv_truncation_result r;
+    sv_error e;
+    if (sv_truncation(&c, o->modes ? (int)o->modes : 2, end, o->points, &r, &e))
+        return report(o->pos[0], &e);
+    sv_buf b;
+    sv_buf_init(&b);
+    sv_truncation_print(&b, strcmp(o->format, "json") == 0, o->pos[0], &r);
+    return finish(o, &b);
+}
+
 /* ---- params ---- */
 
 static int cmd_params(opts *o)
@@ -1124,6 +1159,8 @@ static const command commands[] = {
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"frequencies", cmd_frequencies, 1, "--radians --model --format -o",
      "frequencies CASE.ini after-slew linear frequencies of the exact equations", help_frequencies},
+    {"truncation", cmd_truncation, 1, "--radians --modes --to --points --format -o",
+     "truncation CASE.ini  the one-mode truncation: the full model with N modes", help_truncation},
     {"params", cmd_params, 1, "--radians --format -o",
      "params CASE.ini      the nondimensional set (and physical units, orbit)", help_params},
     {"warmup", cmd_warmup, 0, "--to --points --format -o",

@@ -40,3 +40,26 @@ cmp -s "$T/sp.tsv" "$T/sp2.tsv" && ok "sweep --model paper = the default" "issue
 [ "$(head -1 "$T/sd.tsv")" = "# model: derived" ] && [ "$(grep -c 'ok$' "$T/sd.tsv")" = 2 ] \
     && ok "sweep --model derived: '# model: derived', 2 points ok" "issue 11 s2" || bad "sweep --model derived" "issue 11 s2" "$(head -2 "$T/sd.tsv")"
 "$S" sweep $C --vary r_v=60:70:2 -j 1 --model full | head -1 | grep -qx '# model: full' && ok "sweep --model full" "issue 11 s2" || bad "sweep --model full" "issue 11 s2" "no model line"
+# truncation (issue 12 section 1)
+j=$("$S" truncation $C --modes 2 --format json)
+for k in '"modes": \[' '"j": 1' '"j": 2' '"omega":' '"peak":' '"ratio":' '"psi_change_max":' '"tip_change_max":'; do
+    echo "$j" | grep -q "$k" || { bad "truncation JSON key $k" "issue 12 s1" "$(echo "$j" | head -c 300)"; continue; }
+done
+echo "$j" | grep -q '"psi_change_max":' && ok "truncation --format json has modes/j/omega/peak/ratio/psi_change_max/tip_change_max" "issue 12 s1"
+# mode 1 alone: the frequency of the full model from exact.c (frequencies), another route
+w1=$("$S" truncation $C --modes 1 --format json | sed 's/.*"j": 1, "omega": \([0-9.e+-]*\).*/\1/')
+wf=$("$S" frequencies $C --model full --format json | sed 's/.*"omega_v": \([0-9.e+-]*\).*/\1/')
+awk -v a="$w1" -v b="$wf" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 1e-6 * b) }' \
+    && ok "truncation --modes 1: omega_1 = frequencies --model full omega_v* ($w1, $wf)" "two linearisations" || bad "truncation omega_1" "two linearisations" "$w1 vs $wf"
+"$S" truncation $C --modes 1 --format json | grep -q '"psi_change_max": 0.000000e+00, "tip_change_max": 0.000000e+00' \
+    && ok "truncation --modes 1: no change" "issue 12 s1" || bad "truncation --modes 1" "issue 12 s1" "nonzero change"
+# the peaks against the integrate series on the same grid
+p2=$(echo "$j" | sed 's/.*"j": 2, "omega": [0-9.e+-]*, "peak": \([0-9.e+-]*\).*/\1/')
+q2=$("$S" integrate $C --model full --modes 2 --points 2001 | awk -F'\t' 'NR > 1 { v = $6; if (v < 0) v = -v; if (v > m) m = v } END { printf "%.6e", m }')
+[ "$p2" = "$q2" ] && ok "truncation peak |u2| = the integrate --modes 2 series' ($p2)" "issue 12 s1" || bad "truncation peak" "issue 12 s1" "$p2 vs $q2"
+# Section 2's claim, Case 1: the second mode at least two orders of magnitude below the first
+r2=$(echo "$j" | sed 's/.*"j": 2, "omega": [0-9.e+-]*, "peak": [0-9.e+-]*, "ratio": \([0-9.e+-]*\).*/\1/')
+awk -v r="$r2" 'BEGIN { exit !(r > 0 && r < 1e-2) }' && ok "Case 1: peak |u2|/peak |u1| = $r2 < 1e-2" "Section 2 claim" || bad "Case 1 mode ratio" "Section 2 claim" "$r2"
+"$S" truncation --help | grep -q "usage: slewvop truncation" && ok "truncation --help" "brief" || bad "truncation --help" "brief" "no usage"
+expect_error "truncation --modes 5" "truncation: --modes: '5' is not an integer from 1 to 4" truncation $C --modes 5
+expect_error "truncation --format tsv" "truncation: --format: 'tsv' is not text or json" truncation $C --format tsv

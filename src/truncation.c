@@ -1,0 +1,200 @@
+/* truncation.c -- the full model with N modes against one mode (truncation.h). */
+#include "truncation.h"
+#include "integrator.h"
+#include "slew.h"
+#include "stated.h"
+#include <gsl/gsl_eigen.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_math.h>
+#include <gsl/gsl_multiroots.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const sv_stated *s;
+    double a;
+} eq_ctx;
+
+/* R at rest (psi' = u' = 0) at fixed alpha: x = {psi, u_1..u_n} */
+static void rest_R(const sv_stated *s, double a, const double *x, double *R)
+{
+    double y[SV_STATE_MAX] = {0}, M[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)];
+    y[0] = x[0];
+    for (int j = 0; j < s->n; j++)
+        y[2 + 2 * j] = x[1 + j];
+    sv_stated_parts(s, a, 0, 0, y, M, R);
+}
+
+static int eq_f(const gsl_vector *x, void *p, gsl_vector *f)
+{
+    const eq_ctx *q = p;
+    double R[SV_MODES_MAX + 1];
+    rest_R(q->s, q->a, x->data, R);
+    for (size_t i = 0; i < x->size; i++)
+        gsl_vector_set(f, i, R[i]);
+    return GSL_SUCCESS;
+}
+
+/* after-slew equilibrium and the n + 1 linear frequencies, ascending */
+static int after_frequencies(const sv_stated *s, double a, double psi_guess, double *om, sv_error *err)
+{
+    const int d = s->n + 1;
+    eq_ctx q = {s, a};
+    gsl_multiroot_function F = {eq_f, (size_t)d, &q};
+    gsl_vector *x = gsl_vector_calloc((size_t)d);
+    gsl_multiroot_fsolver *so = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, (size_t)d);
+    if (!x || !so) {
+        gsl_vector_free(x);
+        gsl_multiroot_fsolver_free(so);
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    }
+    gsl_vector_set(x, 0, psi_guess);
+    gsl_multiroot_fsolver_set(so, &F, x);
+    int st = GSL_CONTINUE;
+    for (int it = 0; it < 200 && st == GSL_CONTINUE; it++) {
+        if (gsl_multiroot_fsolver_iterate(so))
+            break;
+        st = gsl_multiroot_test_residual(so->f, 1e-13);
+    }
+    double xe[SV_MODES_MAX + 1] = {0};
+    for (int i = 0; i < d; i++)
+        xe[i] = gsl_vector_get(so->x, (size_t)i);
+    gsl_multiroot_fsolver_free(so);
+    gsl_vector_free(x);
+    if (st != GSL_SUCCESS)
+        return sv_fail(err, NULL, 0, NULL, "no static equilibrium of the full model after the slew near psi = %.6g", psi_guess);
+    /* K by central differences, M at the equilibrium; A = M^-1 K */
+    double K[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], M[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], R[SV_MODES_MAX + 1];
+    for (int j = 0; j < d; j++) {
+        double xp[SV_MODES_MAX + 1], xm[SV_MODES_MAX + 1], Rp[SV_MODES_MAX + 1], Rm[SV_MODES_MAX + 1];
+        memcpy(xp, xe, sizeof xp);
+        memcpy(xm, xe, sizeof xm);
+        double h = 1e-6;
+        xp[j] += h;
+        xm[j] -= h;
+        rest_R(s, a, xp, Rp);
+        rest_R(s, a, xm, Rm);
+        for (int i = 0; i < d; i++)
+            K[i * d + j] = (Rp[i] - Rm[i]) / (2 * h);
+    }
+    double y[SV_STATE_MAX] = {0};
+    y[0] = xe[0];
+    for (int j = 0; j < s->n; j++)
+        y[2 + 2 * j] = xe[1 + j];
+    sv_stated_parts(s, a, 0, 0, y, M, R);
+    size_t pd[SV_MODES_MAX + 1];
+    gsl_permutation p = {(size_t)d, pd};
+    gsl_matrix_view mv = gsl_matrix_view_array(M, (size_t)d, (size_t)d);
+    gsl_matrix_view kv = gsl_matrix_view_array(K, (size_t)d, (size_t)d);
+    int sg;
+    gsl_linalg_LU_decomp(&mv.matrix, &p, &sg);
+    double A[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)];
+    gsl_matrix_view av = gsl_matrix_view_array(A, (size_t)d, (size_t)d);
+    for (int j = 0; j < d; j++) {
+        gsl_vector_view col = gsl_matrix_column(&kv.matrix, (size_t)j);
+        gsl_vector_view out = gsl_matrix_column(&av.matrix, (size_t)j);
+        if (gsl_linalg_LU_solve(&mv.matrix, &p, &col.vector, &out.vector))
+            return sv_fail(err, NULL, 0, NULL, "singular mass matrix at the after-slew equilibrium");
+    }
+    gsl_vector_complex *ev = gsl_vector_complex_alloc((size_t)d);
+    gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc((size_t)d);
+    int rc = ev && w ? gsl_eigen_nonsymm(&av.matrix, ev, w) : -1;
+    double lam[SV_MODES_MAX + 1];
+    for (int i = 0; i < d && rc == 0; i++) {
+        gsl_complex z = gsl_vector_complex_get(ev, (size_t)i);
+        lam[i] = GSL_REAL(z);
+        if (!(lam[i] > 0) || fabs(GSL_IMAG(z)) > 1e-9 * fabs(lam[i]))
+            rc = -2;
+    }
+    gsl_vector_complex_free(ev);
+    gsl_eigen_nonsymm_free(w);
+    if (rc)
+        return sv_fail(err, NULL, 0, NULL, "the after-slew equilibrium is not a centre (an eigenvalue of M^-1 K is not real positive)");
+    for (int i = 0; i < d; i++) /* ascending */
+        for (int k = i + 1; k < d; k++)
+            if (lam[k] < lam[i]) {
+                double t = lam[i]; lam[i] = lam[k]; lam[k] = t;
+            }
+    for (int i = 0; i < d; i++)
+        om[i] = sqrt(lam[i]);
+    return 0;
+}
+
+int sv_truncation(const sv_case *c, int n, double end, long points, sv_truncation_result *r, sv_error *err)
+{
+    memset(r, 0, sizeof *r);
+    if (n < 1 || n > SV_MODES_MAX)
+        return sv_fail(err, NULL, 0, "--modes", "%d modes: need 1 to %d", n, SV_MODES_MAX);
+    sv_stated s;
+    if (sv_stated_init(&s, c, SV_EOM_FULL, n, err))
+        return -1;
+    if (points <= 0) {
+        double fast = c->r_v * gsl_pow_2(s.modes.lambda[n - 1] / s.modes.lambda[0]);
+        double need = 20 * fast * end / (2 * M_PI) + 1;
+        points = need > 2001 ? (long)ceil(need) : 2001;
+    }
+    r->n = n;
+    r->end = end;
+    r->points = points;
+    size_t np = (size_t)points, d = 2 + 2 * (size_t)n;
+    double *t = malloc(np * sizeof *t), *y = malloc(np * d * sizeof *y), *y1 = malloc(np * 4 * sizeof *y1);
+    if (!t || !y || !y1) {
+        free(t); free(y); free(y1);
+        return sv_fail(err, NULL, 0, NULL, "out of memory for %ld points", points);
+    }
+    sv_theta_grid(end, np, t);
+    sv_integ_opts on = {.stepper = "rk8pd", .tol = 1e-10, .model = SV_EOM_FULL, .modes = n};
+    sv_integ_opts o1 = {.stepper = "rk8pd", .tol = 1e-10, .model = SV_EOM_FULL, .modes = 1};
+    int rc = sv_integrate_modes(c, &on, t, np, y, NULL, err);
+    if (!rc)
+        rc = sv_integrate_modes(c, &o1, t, np, y1, NULL, err);
+    if (!rc) {
+        for (size_t k = 0; k < np; k++) {
+            const double *yk = y + k * d, *zk = y1 + k * 4;
+            double tip = 0;
+            for (int j = 0; j < n; j++) {
+                double u = yk[2 + 2 * j];
+                r->peak[j] = fmax(r->peak[j], fabs(u));
+                tip += s.modes.tip[j] * u;
+            }
+            r->psi_change_max = fmax(r->psi_change_max, fabs(yk[0] - zk[0]));
+            r->tip_change_max = fmax(r->tip_change_max, fabs(tip - zk[2]));
+        }
+        for (int j = 0; j < n; j++)
+            r->ratio[j] = r->peak[0] > 0 ? r->peak[j] / r->peak[0] : 0;
+        double om[SV_MODES_MAX + 1];
+        /* start the equilibrium search from the state at the end of the slew */
+        size_t k = 0;
+        while (k + 1 < np && t[k] < c->dtheta)
+            k++;
+        rc = after_frequencies(&s, sv_alpha_f(c), y[k * d], om, err);
+        if (!rc) {
+            r->omega_p = om[0];
+            for (int j = 0; j < n; j++)
+                r->omega[j] = om[j + 1];
+        }
+    }
+    free(t); free(y); free(y1);
+    return rc;
+}
+
+void sv_truncation_print(sv_buf *b, int json, const char *casefile, const sv_truncation_result *r)
+{
+    if (json) {
+        sv_buf_printf(b, "{\"case\": \"%s\", \"model\": \"full\", \"end\": %.17g, \"points\": %ld, \"omega_p\": %.10g, \"modes\": [",
+                      casefile, r->end, r->points, r->omega_p);
+        for (int j = 0; j < r->n; j++)
+            sv_buf_printf(b, "%s{\"j\": %d, \"omega\": %.10g, \"peak\": %.6e, \"ratio\": %.6e}", j ? ", " : "", j + 1,
+                          r->omega[j], r->peak[j], r->ratio[j]);
+        sv_buf_printf(b, "], \"psi_change_max\": %.6e, \"tip_change_max\": %.6e}\n", r->psi_change_max, r->tip_change_max);
+        return;
+    }
+    sv_buf_printf(b, "# truncation: %s, full model, %d mode%s, theta 0 .. %.6g (%ld points)\n", casefile, r->n,
+                  r->n > 1 ? "s" : "", r->end, r->points);
+    sv_buf_printf(b, "after-slew pitch frequency omega_p = %.6f\n", r->omega_p);
+    sv_buf_puts(b, "mode  omega (after slew)  peak |u_j|    ratio to mode 1\n");
+    for (int j = 0; j < r->n; j++)
+        sv_buf_printf(b, "%-4d  %-18.6f  %-12.4e  %.4e\n", j + 1, r->omega[j], r->peak[j], r->ratio[j]);
+    sv_buf_printf(b, "largest change that modes 2..%d make: psi %.4e rad, tip deflection/l %.4e\n", r->n,
+                  r->psi_change_max, r->tip_change_max);
+}

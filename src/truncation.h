@@ -1,0 +1,36 @@
+/* truncation.h -- the one-mode truncation of Section 2, measured: the full
+ * stated model (stated.h) with N = 2..4 cantilever modes against one mode.
+ *
+ * Contract: sv_truncation integrates the full model with n modes and with
+ * one mode from the case's initial state (higher modes at rest) on points
+ * evenly spaced theta in [0, end] and reports, per mode j = 1..n, the
+ * after-slew linear frequency omega_j (the stated model linearised about its
+ * exact static equilibrium at alpha_f: det(K - w^2 M) = 0, the N + 1 roots
+ * sorted, the lowest the pitch), the peak |u_j| over the span and
+ * peak_j/peak_1; and the largest |psi_n - psi_1| and |tip_n - tip_1| (tip
+ * deflection over l: sum Psi_j(1)/2 u_j against u) that modes 2..n make.
+ * points 0: enough for 20 samples per period of the fastest mode (>= 2001).
+ * Returns 0 or -1 with err. */
+#ifndef SV_TRUNCATION_H
+#define SV_TRUNCATION_H
+
+#include "error.h"
+#include "modes.h"
+#include "output.h"
+#include "params.h"
+
+typedef struct {
+    int n;
+    double end;
+    long points;
+    double omega_p;                  /* after-slew pitch frequency */
+    double omega[SV_MODES_MAX], peak[SV_MODES_MAX], ratio[SV_MODES_MAX];
+    double psi_change_max, tip_change_max;
+} sv_truncation_result;
+
+int sv_truncation(const sv_case *c, int n, double end, long points, sv_truncation_result *r, sv_error *err);
+
+/* text (json = 0) or one JSON object */
+void sv_truncation_print(sv_buf *b, int json, const char *casefile, const sv_truncation_result *r);
+
+#endif
