@@ -99,6 +99,9 @@ FRAGS  := $(CASES:%=$(R)/tex/solve%.tex) $(CASES:%=$(R)/tex/acc%.tex) $(PCASES:%
 # issue 10 (report/forensics.tex): the beta1 scan figure and its numbers
 FIGS   += $(R)/fig/scan.tex
 FRAGS  += $(R)/tex/forensics.tex
+# the measured warning rule (report/warnings.tex): sweep --random
+FRAGS  += $(R)/tex/warnrate.tex
+WARN_N := 2000
 # the report's text: report.tex orders the sections of report/*.tex
 REPORTTEX := report.tex $(wildcard report/*.tex)
 
@@ -267,6 +270,12 @@ $(R)/tex/improvedacc.tex: $(CLDATA) scripts/claims_tables.py
 $(R)/data/marks.tsv: $(CASES:%=cases/case%.ini) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py casemarks $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+$(R)/data/random.tsv: cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) sweep $< --random $(WARN_N) --seed 1 -j 2 -o $@
+$(R)/tex/warnrate.tex: $(R)/data/random.tsv scripts/warnings_table.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/warnings_table.py $< > $@.tmp && mv $@.tmp $@
 $(R)/data/workprec.tsv: cases/case1.ini $(SV) scripts/workprec.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/workprec.py $(SV) $< > $@.tmp && mv $@.tmp $@

@@ -604,6 +604,15 @@ void sv_closed_form(const sv_solution *s, double th, double y[4])
     state4(&x, y);
 }
 
+void sv_closed_form_acc(const sv_solution *s, double th, double acc[2])
+{
+    closed_form F = th <= s->c.dtheta ? form_during(&s->d, 1, s->d.lin.psi0) : form_after(&s->a);
+    lin_state x;
+    form_eval(&F, th, 0, &x);
+    acc[0] = x.ddp;
+    acc[1] = x.ddu;
+}
+
 void sv_linear_form(const sv_solution *s, double th, double y[4])
 {
     closed_form F = th <= s->c.dtheta ? form_during(&s->d, 0, s->d.lin.psi0) : form_after(&s->a_lin);

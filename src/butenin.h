@@ -103,6 +103,8 @@ int sv_solve_after(sv_solution *s, sv_error *err);
 
 /* Closed form (51) for theta <= Dtheta, (52) after: y = psi, psi', u, u'. */
 void sv_closed_form(const sv_solution *s, double theta, double y[4]);
+/* psi'', u'' of the closed form (51)/(52) (full theta-derivatives). */
+void sv_closed_form_acc(const sv_solution *s, double theta, double acc[2]);
 /* The linear solution (40) during the slew, and (52) with zero rates after. */
 void sv_linear_form(const sv_solution *s, double theta, double y[4]);
 

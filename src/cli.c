@@ -65,6 +65,8 @@ typedef struct {
     sv_state_reading start;
     sv_eom_kind model;  /* --model (default paper) */
     long modes;         /* --modes (0: not given, one mode) */
+    long random;        /* sweep --random N (0: not given) */
+    unsigned long seed; /* sweep --seed S (default 1) */
     sv_form form;
     int handover_exact;
     sv_consts_set consts;                 /* --constants (default printed) */
@@ -338,6 +340,7 @@ static const char help_trace[] =
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
     "         [--radians paper|exact] [--points N] [-j N] [-o FILE]\n"
+    "       slewvop sweep CASE.ini --random N [--seed S] [-j N] [-o FILE]\n"
     "\n"
     "Solves and integrates the case at every point of a grid over one or two\n"
     "case values (N points from FROM to TO inclusive, in the case file's units:\n"
@@ -351,6 +354,15 @@ static const char help_sweep[] =
     "        points where N gives fewer than 20 per period)\n"
     "  -j N  worker threads (default: the number of cores); the output does\n"
     "        not depend on it.  A progress line goes to stderr on a terminal.\n"
+    "  --random N [--seed S]  instead of a grid, the measured rule of the\n"
+    "        validity warnings: N random spacecraft (every case key drawn inside\n"
+    "        its allowed range, README 'Validity warnings'; seed S, default 1;\n"
+    "        CASE.ini is read but its values are not used), each compared with\n"
+    "        the numerics from 0 to delta_theta + pi/6.  TSV: index, the 13 case\n"
+    "        values, psi_rel u_rel, bad (1: error above 20 % of the response),\n"
+    "        the warning codes ('-' for none), status; then '# summary: ...'\n"
+    "        with the share of bad closed forms warned about (catch) and of\n"
+    "        good ones warned about (false flags).\n"
     "  --form paper|improved  which closed form (see solve --help; default paper)\n"
     "  --constants printed|authors  as for solve\n"
     "  --model paper|derived|full  the equations (see compare --help; default\n"
@@ -502,6 +514,18 @@ static int set_vary(opts *o, const char *val)
 
 static int set_jobs(opts *o, const char *val) { return int_in(o, "-j", val, 1, 64, "64", &o->jobs); }
 
+static int set_random(opts *o, const char *val) { return int_in(o, "--random", val, 1, 100000, "100000", &o->random); }
+
+static int set_seed(opts *o, const char *val)
+{
+    long n = 0;
+    if (int_in(o, "--seed", val, 0, 2147483647L, "2147483647", &n))
+        return 1;
+    o->seed = (unsigned long)n;
+    return 0;
+}
+
+
 static int set_start(opts *o, const char *val)
 {
     int w = 0;
@@ -588,6 +612,8 @@ static const option options[] = {
     {"--ledger", 1, set_ledger},
     {"--vary", 1, set_vary},
     {"-j", 1, set_jobs},
+    {"--random", 1, set_random},
+    {"--seed", 1, set_seed},
     {"--start", 1, set_start},
     {"--max-steps", 1, set_max_steps},
     {"--model", 1, set_model},
@@ -1012,8 +1038,10 @@ static int cmd_trace(opts *o)
 
 static int cmd_sweep(opts *o)
 {
-    if (o->nvary == 0)
-        return usage(o, "--vary KEY=FROM:TO:N is required");
+    if (o->nvary == 0 && !o->random)
+        return usage(o, "--vary KEY=FROM:TO:N is required (or --random N)");
+    if (o->nvary && o->random)
+        return usage(o, "--vary and --random exclude each other");
     sv_vary v[2];
     sv_error e;
     for (int k = 0; k < o->nvary; k++)
@@ -1028,8 +1056,10 @@ static int cmd_sweep(opts *o)
     sv_buf b;
     sv_buf_init(&b);
     long coarse = 0;
-    if (sv_sweep(&c, o->rad, o->form, o->model, v, o->nvary, o->points, (int)(jobs > 0 ? jobs : 1), isatty(STDERR_FILENO), &b,
-                 &coarse, &e)) {
+    sv_sweep_opts so = {.mode = o->rad, .form = o->form, .model = o->model, .points = o->points,
+                        .jobs = (int)(jobs > 0 ? jobs : 1), .progress = isatty(STDERR_FILENO), .random = o->random,
+                        .seed = o->seed ? o->seed : 1};
+    if (sv_sweep(&c, v, o->nvary, &so, &b, &coarse, &e)) {
         sv_buf_free(&b);
         return report(NULL, &e);
     }
@@ -1155,7 +1185,7 @@ static const command commands[] = {
      "budget CASE.ini      the error budget of the closed form (hand-over, averaging)", help_budget},
     {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form --constants",
      "trace CASE.ini       the method step by step, for teaching", help_trace},
-    {"sweep", cmd_sweep, 1, "--radians --vary --points -j -o --form --constants --model",
+    {"sweep", cmd_sweep, 1, "--radians --vary --random --seed --points -j -o --form --constants --model",
      "sweep CASE.ini --vary KEY=FROM:TO:N  accuracy over a parameter grid", help_sweep},
     {"frequencies", cmd_frequencies, 1, "--radians --model --format -o",
      "frequencies CASE.ini after-slew linear frequencies of the exact equations", help_frequencies},

@@ -5,6 +5,8 @@
 #include "caseini.h"
 #include "casekeys.h"
 #include "compare.h"
+#include "randcase.h"
+#include "validity.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <pthread.h>
@@ -87,6 +89,8 @@ int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mo
 typedef struct {
     double psi_max, psi_rel, u_max, u_rel;
     int coarse; /* the given --points is below sv_compare_points */
+    int bad, nwarn; /* --random: error > SV_BAD_FRACTION of the response; warnings */
+    char codes[160];
     char status[96];
 } point_result;
 
@@ -98,6 +102,8 @@ typedef struct {
     const sv_vary *v;
     int nv;
     long points; /* --points, or 0: sv_compare_points with SV_SWEEP_POINTS at least */
+    long random; /* --random N: N random spacecraft instead of the grid */
+    unsigned long seed;
     long total, next, done;
     point_result *res;
     int progress;
@@ -109,26 +115,56 @@ static double grid_value(const sv_vary *v, long i)
     return v->n == 1 ? v->from : v->from + (v->to - v->from) * (double)i / (double)(v->n - 1);
 }
 
-/* the points of one comparison over 1/12 orbit (see compare.h) */
-static long points_for(const sweep_ctx *x, const sv_solution *s, point_result *r)
+/* the points of one comparison to end (see compare.h) */
+static long points_for(const sweep_ctx *x, const sv_solution *s, double end, point_result *r)
 {
-    long need = sv_compare_points(s, M_PI / 6, 2);
+    long need = sv_compare_points(s, end, 2);
+    if (x->random && need > SV_RANDOM_MAX_POINTS)
+        need = SV_RANDOM_MAX_POINTS; /* a closed form that fast is warned about (large-term, residual) */
     if (!x->points)
         return need > SV_SWEEP_POINTS ? need : SV_SWEEP_POINTS;
     r->coarse = x->points < need;
     return x->points;
 }
 
-static void one_point(const sweep_ctx *x, long idx, point_result *r)
+/* the case of point idx: the grid values set into the base case, or random
+   spacecraft idx */
+static void point_case(const sweep_ctx *x, long idx, sv_case *c)
 {
-    sv_case c = *x->base;
+    if (x->random) {
+        sv_random_case(x->seed, idx, x->mode, c);
+        return;
+    }
+    *c = *x->base;
     sv_error e;
     long rest = idx;
     for (int k = x->nv - 1; k >= 0; k--) {
         long i = rest % x->v[k].n;
         rest /= x->v[k].n;
-        sv_case_set(&c, x->v[k].key, grid_value(&x->v[k], i), x->v[k].is_deg, x->mode, &e);
+        sv_case_set(c, x->v[k].key, grid_value(&x->v[k], i), x->v[k].is_deg, x->mode, &e);
     }
+}
+
+/* --random: the warnings of the closed form, their codes, and whether the
+   closed form is bad (the measured rule, validity.h) */
+static void judge(const sv_solution *s, const sv_comparison *cmp, point_result *r)
+{
+    sv_warning w[SV_MAXWARN];
+    r->nwarn = sv_validity_check(s, w, SV_MAXWARN);
+    r->bad = sv_closed_form_bad(cmp);
+    size_t len = 0;
+    r->codes[0] = '\0';
+    for (int i = 0; i < r->nwarn && len + 24 < sizeof r->codes; i++)
+        len += (size_t)snprintf(r->codes + len, sizeof r->codes - len, "%s%s", i ? "," : "", w[i].code);
+    if (!r->nwarn)
+        strcpy(r->codes, "-");
+}
+
+static void one_point(const sweep_ctx *x, long idx, point_result *r)
+{
+    sv_case c;
+    sv_error e;
+    point_case(x, idx, &c);
     strcpy(r->status, "ok");
     if (sv_case_validate("point", &c, &e)) {
         snprintf(r->status, sizeof r->status, "out-of-range");
@@ -140,8 +176,11 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         return;
     }
     sv_comparison cmp;
+    /* a random spacecraft is compared over the slew and 1/12 orbit after it */
+    double end = x->random ? c.dtheta + M_PI / 6 : M_PI / 6;
     /* --model full: the derived closed form against the full numerics */
-    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = 0, .model = x->model};
+    sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = x->random ? SV_RANDOM_MAX_STEPS : 0,
+                        .model = x->model};
     sv_solve_opts so = {.state = SV_STATE_VELOCITY, .form = x->form,
                         .model = x->model == SV_EOM_FULL ? SV_EOM_DERIVED : x->model};
     if (sv_solve(&c, &so, s, &e)) {
@@ -151,7 +190,7 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         for (char *p = q; *p; p++)
             if (*p == ' ') *p = '_';
         snprintf(r->status, sizeof r->status, "degenerate:%s", q);
-    } else if (sv_compare(s, &io, M_PI / 6, (size_t)points_for(x, s, r), 0, &cmp, &e)) {
+    } else if (sv_compare(s, &io, end, (size_t)points_for(x, s, end, r), 0, &cmp, &e)) {
         strcpy(r->status, "integrator-failed");
     } else {
         r->psi_max = cmp.psi.max;
@@ -160,6 +199,8 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         r->u_rel = cmp.u.relative;
         if (!gsl_finite(r->psi_max) || !gsl_finite(r->u_max) || !gsl_finite(r->psi_rel) || !gsl_finite(r->u_rel))
             strcpy(r->status, "non-finite");
+        else if (x->random)
+            judge(s, &cmp, r);
     }
     free(s);
 }
@@ -183,14 +224,57 @@ static void *worker(void *p)
     return NULL;
 }
 
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kind model, const sv_vary *v, int nv,
-             long points, int jobs, int progress, sv_buf *out, long *coarse, sv_error *err)
+/* the rows of --random and its summary line */
+static void random_rows(const sweep_ctx *x, sv_buf *out)
+{
+    sv_buf_printf(out, "# sweep --random %ld --seed %lu: random spacecraft (randcase.h), the closed form against the "
+                       "numerics from 0 to delta_theta + pi/6; bad: error above %g of the response (validity.h)\n",
+                  x->random, x->seed, SV_BAD_FRACTION);
+    sv_buf_puts(out, "# index");
+    for (int k = 0; k < SV_NCASEKEYS; k++)
+        sv_buf_printf(out, " %s%s", sv_case_keys[k].name, sv_case_keys[k].unit == SV_UNIT_ANGLE ? "[rad]" : "");
+    sv_buf_puts(out, " psi_rel u_rel bad warnings status\n");
+    long nerr = 0, nint = 0, nbad = 0, nbadw = 0, ngood = 0, ngoodw = 0;
+    for (long idx = 0; idx < x->total; idx++) {
+        const point_result *r = &x->res[idx];
+        sv_case c;
+        point_case(x, idx, &c);
+        sv_buf_printf(out, "%ld", idx);
+        for (int k = 0; k < SV_NCASEKEYS; k++)
+            sv_buf_printf(out, "\t%.10g", sv_case_key_get(&c, &sv_case_keys[k]));
+        if (strcmp(r->status, "ok") == 0) {
+            sv_buf_printf(out, "\t%.6e\t%.6e\t%d\t%s\tok\n", r->psi_rel, r->u_rel, r->bad, r->codes);
+            if (r->bad) {
+                nbad++;
+                nbadw += r->nwarn > 0;
+            } else {
+                ngood++;
+                ngoodw += r->nwarn > 0;
+            }
+        } else {
+            sv_buf_printf(out, "\t-\t-\t-\t-\t%s\n", r->status);
+            if (strncmp(r->status, "degenerate", 10) == 0)
+                nerr++;
+            else
+                nint++;
+        }
+    }
+    sv_buf_printf(out, "# summary: %ld spacecraft: %ld refused with an error, %ld not integrated, %ld compared: "
+                       "%ld bad, %ld of them warned (catch %.2f%%); %ld good, %ld of them warned (false flags %.2f%%)\n",
+                  x->total, nerr, nint, nbad + ngood, nbad, nbadw, nbad ? 100.0 * (double)nbadw / (double)nbad : 100.0,
+                  ngood, ngoodw, ngood ? 100.0 * (double)ngoodw / (double)ngood : 0.0);
+}
+
+int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts *o, sv_buf *out, long *coarse,
+             sv_error *err)
 {
     long total = 1;
     for (int k = 0; k < nv; k++)
         total *= v[k].n;
+    if (o->random)
+        total = o->random;
     if (total > SV_SWEEP_MAXN)
-        return sv_fail(err, NULL, 0, "--vary", "%ld grid points is more than %d", total, SV_SWEEP_MAXN);
+        return sv_fail(err, NULL, 0, o->random ? "--random" : "--vary", "%ld points is more than %d", total, SV_SWEEP_MAXN);
     /* every grid value finite and inside its key's range, as the case
        reader requires of a case file */
     for (int k = 0; k < nv; k++) {
@@ -203,17 +287,19 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kin
                 return sv_fail(err, NULL, 0, "--vary", "%s: grid point %ld of %ld is not a finite number (FROM:TO too wide)",
                                v[k].key, i + 1, v[k].n);
             sv_case c = *base;
-            sv_case_key_set(&c, ck, g, v[k].is_deg, mode);
+            sv_case_key_set(&c, ck, g, v[k].is_deg, o->mode);
             char why[200];
             if (sv_case_key_check(ck, sv_case_key_get(&c, ck), why, sizeof why))
                 return sv_fail(err, NULL, 0, "--vary", "%s: grid point %ld of %ld (%.10g%s): %s", v[k].key, i + 1, v[k].n,
                                g, v[k].angle ? (v[k].is_deg ? " deg" : " rad") : "", why);
         }
     }
-    sweep_ctx x = {base, mode, form, model, v, nv, points, total, 0, 0, NULL, progress, PTHREAD_MUTEX_INITIALIZER};
+    sweep_ctx x = {base, o->mode, o->form, o->model, v, nv, o->points, o->random, o->seed, total, 0, 0, NULL, o->progress,
+                   PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
+    int jobs = o->jobs;
     if (jobs < 1)
         jobs = 1;
     if (jobs > 64)
@@ -227,10 +313,18 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kin
         worker(&x);
     for (int j = 0; j < started; j++)
         pthread_join(th[j], NULL);
-    if (progress)
+    if (o->progress)
         fputc('\n', stderr);
-    if (model != SV_EOM_PAPER) /* the default output stays as it was */
-        sv_buf_printf(out, "# model: %s\n", sv_eom_kind_name(model));
+    *coarse = 0;
+    for (long idx = 0; idx < total; idx++)
+        *coarse += x.res[idx].coarse;
+    if (o->random) {
+        random_rows(&x, out);
+        free(x.res);
+        return 0;
+    }
+    if (o->model != SV_EOM_PAPER) /* the default output stays as it was */
+        sv_buf_printf(out, "# model: %s\n", sv_eom_kind_name(o->model));
     sv_buf_puts(out, "#");
     for (int k = 0; k < nv; k++)
         sv_buf_printf(out, " %s%s", v[k].key, v[k].angle ? (v[k].is_deg ? "[deg]" : "[rad]") : "");
@@ -249,9 +343,6 @@ int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kin
         else
             sv_buf_printf(out, "-\t-\t-\t-\t%s\n", r->status);
     }
-    *coarse = 0;
-    for (long idx = 0; idx < total; idx++)
-        *coarse += x.res[idx].coarse;
     free(x.res);
     return 0;
 }

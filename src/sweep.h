@@ -38,10 +38,29 @@ int sv_vary_parse(const char *spec, sv_vary *v, sv_error *err);
 /* Set one case value given in file units (is_deg for angles). */
 int sv_case_set(sv_case *c, const char *key, double value, int is_deg, sv_radians_mode mode, sv_error *err);
 
-/* model: the equations of the numerics (params.h); the closed form is the
-   paper's for paper, the derived one for derived and full.  A model other
-   than paper adds a first line '# model: NAME'. */
-int sv_sweep(const sv_case *base, sv_radians_mode mode, sv_form form, sv_eom_kind model, const sv_vary *v, int nv,
-             long points, int jobs, int progress, sv_buf *out, long *coarse, sv_error *err);
+typedef struct {
+    sv_radians_mode mode;
+    sv_form form;
+    sv_eom_kind model;  /* the equations of the numerics (params.h); the closed form is
+                           the paper's for paper, the derived one for derived and full;
+                           a model other than paper adds a first line '# model: NAME' */
+    long points;        /* points per comparison; 0: automatic (see above) */
+    int jobs, progress; /* worker threads; a progress line on stderr */
+    long random;        /* 0: the grid of v; N: N random spacecraft (randcase.h) */
+    unsigned long seed; /* of --random */
+} sv_sweep_opts;
+
+/* The grid of v (nv = 1, 2), or with o->random the measured warning rule:
+ * N random spacecraft, each solved, compared with the numerics from 0 to
+ * delta_theta + pi/6, judged bad or good (sv_closed_form_bad) and checked for
+ * warnings (sv_validity_check); one row per spacecraft (its case values, the
+ * relative errors, bad, the warning codes, the status) and a last line
+ * "# summary: ..." with the share of bad closed forms warned about (catch)
+ * and of good ones warned about (false flags). */
+int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts *o, sv_buf *out, long *coarse,
+             sv_error *err);
+
+#define SV_RANDOM_MAX_STEPS 2000000
+#define SV_RANDOM_MAX_POINTS 200000
 
 #endif

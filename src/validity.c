@@ -1,35 +1,179 @@
 /* validity.c -- assumption checks (see validity.h). */
 #include "validity.h"
+#include "eom.h"
 #include <gsl/gsl_math.h>
+#include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
-int sv_validity_warnings(const sv_solution *s, char out[][256], int max)
+typedef struct {
+    sv_warning *w;
+    int n, max;
+} warnings;
+
+static void add(warnings *ws, const char *code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void add(warnings *ws, const char *code, const char *fmt, ...)
 {
-    int n = 0;
-    const sv_linear *L = &s->d.lin;
-    for (int i = 0; i < SV_NFORCE && n < max; i++) {
-        const sv_forcing *f = &s->d.f[i];
-        if (f->omega <= 0)
-            continue;
-        double dp = fabs(f->omega / L->omega_p - 1), dv = fabs(f->omega / L->omega_v - 1);
-        if (dp < SV_NEAR_RESONANCE || dv < SV_NEAR_RESONANCE)
-            snprintf(out[n++], 256, "near resonance: omega_%d = %.6g is within %.2g%% of %s = %.6g (Delta_%d = %.4g; forced and free terms nearly cancel)",
-                     f->i, f->omega, 100 * fmin(dp, dv), dp < dv ? "omega_p" : "omega_v", dp < dv ? L->omega_p : L->omega_v,
-                     f->i, f->Delta);
+    if (ws->n >= ws->max)
+        return;
+    sv_warning *w = &ws->w[ws->n++];
+    w->code = code;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(w->text, sizeof w->text, fmt, ap);
+    va_end(ap);
+}
+
+/* The a-posteriori error estimate of the closed form over [0, end] (see
+ * validity.h).  The exact equations evaluated on the closed form y_c leave
+ * an acceleration residual a(theta) = y_c'' - acc(theta, y_c) (acc from
+ * (12)-(15)); the error e = y_c - y then obeys, to first order and mode by
+ * mode, e'' + omega^2 e = a, with e(0), e'(0) the closed form's mismatch
+ * with the initial state and a jump at Delta theta where (52) takes over
+ * from (51) (the velocity form).  Solved by Duhamel's integral,
+ *   e(t) = e(0) cos(w t) + e'(0) sin(w t)/w + int_0^t sin(w (t - s))/w a(s) ds,
+ * with the trapezoid rule on the sampling of compare (>= 20 points per
+ * period of the fastest component), w = omega*_p for psi and omega*_v for
+ * u.  est = max |e|; amp = half the closed form's peak-to-peak. */
+void sv_validity_estimate(const sv_solution *s, double end, double est[2], double amp[2])
+{
+    const sv_case *c = &s->c;
+    sv_model m;
+    sv_model_init(&m, c);
+    long n = sv_compare_points(s, end, 401);
+    if (n > SV_RESIDUAL_MAXPOINTS)
+        n = SV_RESIDUAL_MAXPOINTS;
+    const double w[2] = {s->a.lin.omega_p, s->a.lin.omega_v}, h = end / (double)(n - 1);
+    double y0[4];
+    sv_closed_form(s, 0, y0);
+    const double e0[2] = {y0[0] - c->psi_init, y0[2] - c->u_init}, de0[2] = {y0[1] - c->dpsi_init, y0[3] - c->du_init};
+    /* the jump at Delta theta, and the cumulative integrals of a cos(w s), a sin(w s) */
+    double yb[4], ya[4];
+    sv_closed_form(s, c->dtheta, yb);
+    sv_closed_form(s, nextafter(c->dtheta, HUGE_VAL), ya);
+    double C[2] = {0, 0}, S[2] = {0, 0}, prev[2][2] = {{0, 0}, {0, 0}}, lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    est[0] = est[1] = 0;
+    for (long j = 0; j < n; j++) {
+        double th = h * (double)j, y[4], acc[2], ex[2] = {0, 0};
+        sv_closed_form(s, th, y);
+        sv_closed_form_acc(s, th, acc);
+        int fail = th < c->dtheta ? sv_eom_slew(&m, th, y, ex) : sv_eom_after(&m, y, ex);
+        for (int k = 0; k < 2; k++) {
+            double r = fail ? HUGE_VAL : acc[k] - ex[k], cs = cos(w[k] * th), sn = sin(w[k] * th);
+            double fc = r * cs, fs = r * sn;
+            if (j > 0) {
+                C[k] += 0.5 * h * (prev[k][0] + fc);
+                S[k] += 0.5 * h * (prev[k][1] + fs);
+            }
+            prev[k][0] = fc;
+            prev[k][1] = fs;
+            double e = e0[k] * cs + de0[k] * sn / w[k] + (sn * C[k] - cs * S[k]) / w[k];
+            if (th > c->dtheta) {
+                double dt = th - c->dtheta;
+                e += (ya[2 * k] - yb[2 * k]) * cos(w[k] * dt) + (ya[2 * k + 1] - yb[2 * k + 1]) * sin(w[k] * dt) / w[k];
+            }
+            est[k] = fmax(est[k], gsl_finite(e) ? fabs(e) : HUGE_VAL);
+            lo[k] = fmin(lo[k], y[2 * k]);
+            hi[k] = fmax(hi[k], y[2 * k]);
+        }
     }
+    for (int k = 0; k < 2; k++)
+        amp[k] = 0.5 * (hi[k] - lo[k]);
+}
+
+int sv_validity_check(const sv_solution *s, sv_warning out[], int max)
+{
+    warnings ws = {out, 0, max};
+    const sv_linear *L = &s->d.lin;
+    const sv_after *A = &s->a;
+    /* forcing near a natural frequency; |omega_i|: a negative Delta alpha
+       gives negative omega_i, as resonant as their mirror */
+    for (int i = 0; i < SV_NFORCE; i++) {
+        const sv_forcing *f = &s->d.f[i];
+        if (f->omega == 0)
+            continue;
+        double w = fabs(f->omega);
+        double dp = fabs(w / L->omega_p - 1), dv = fabs(w / L->omega_v - 1);
+        if (dp < SV_NEAR_RESONANCE || dv < SV_NEAR_RESONANCE)
+            add(&ws, "resonance", "near resonance: omega_%d = %.6g is within %.2g%% of %s = %.6g (Delta_%d = %.4g; forced and free terms nearly cancel)",
+                f->i, f->omega, 100 * fmin(dp, dv), dp < dv ? "omega_p" : "omega_v", dp < dv ? L->omega_p : L->omega_v,
+                f->i, f->Delta);
+    }
+    /* the size of (51) during the slew (sampled, >= 20 points per period) */
     double mp = 0, mu = 0;
-    for (int j = 0; j <= 400; j++) {
+    long n = sv_compare_points(s, s->c.dtheta, 401);
+    if (n > SV_RESIDUAL_MAXPOINTS)
+        n = SV_RESIDUAL_MAXPOINTS;
+    for (long j = 0; j < n; j++) {
         double y[4];
-        sv_closed_form(s, s->c.dtheta * j / 400, y);
+        sv_closed_form(s, s->c.dtheta * (double)j / (double)(n - 1), y);
         mp = fmax(mp, fabs(y[0] - L->psi0));
         mu = fmax(mu, fabs(y[2]));
     }
-    if (mp > SV_SMALL_MAX && n < max)
-        snprintf(out[n++], 256, "large pitch: max |psi~| = %.4g rad during the slew exceeds %.2g (expansions (24) assume small psi~)", mp, SV_SMALL_MAX);
-    if (mu > SV_SMALL_MAX && n < max)
-        snprintf(out[n++], 256, "large vibration: max |u| = %.4g during the slew exceeds %.2g", mu, SV_SMALL_MAX);
-    double fr = s->c.dtheta / (2 * M_PI);
-    if (fr > SV_SLEW_FRACTION_MAX && n < max)
-        snprintf(out[n++], 256, "long slew: Delta theta/2pi = %.4g exceeds %.2g (the linearisation (29) assumes it small)", fr, SV_SLEW_FRACTION_MAX);
+    if (!(mp <= SV_SMALL_MAX))
+        add(&ws, "large-pitch", "large pitch: max |psi~| = %.4g rad during the slew exceeds %.2g (expansions (24) assume small psi~)", mp, SV_SMALL_MAX);
+    if (!(mu <= SV_SMALL_MAX))
+        add(&ws, "large-vibration", "large vibration: max |u| = %.4g during the slew exceeds %.2g", mu, SV_SMALL_MAX);
+    /* the size of (52) after it: its amplitudes bound |psi - psi0*|, |u| */
+    double pa = fabs(A->A13) + A->A_p + fabs(A->lin.alpha_p) * A->A_v;
+    double ua = fabs(A->A23) + fabs(A->lin.alpha_v) * A->A_p + A->A_v;
+    if (!(pa <= SV_SMALL_MAX))
+        add(&ws, "large-pitch-after", "large pitch after the slew: |A13*| + A_p* + |alpha_p*| A_v* = %.4g rad of (52) exceeds %.2g (expansions (24) about psi0*)", pa, SV_SMALL_MAX);
+    if (!(ua <= SV_SMALL_MAX))
+        add(&ws, "large-vibration-after", "large vibration after the slew: |A23*| + |alpha_v*| A_p* + A_v* = %.4g of (52) exceeds %.2g", ua, SV_SMALL_MAX);
+    /* single terms above the limit, even when they cancel in the sum */
+    double big = 0;
+    const char *which = "";
+    const double Ap = fmax(fabs(s->d.A_p0), fabs(s->d.A_p0 + s->d.dA_p * s->c.dtheta));
+    const double Av = fmax(fabs(s->d.A_v0), fabs(s->d.A_v0 + s->d.dA_v * s->c.dtheta));
+    const struct { const char *name; double v; } terms[] = {
+        {"A_p", Ap}, {"alpha_p A_v", fabs(L->alpha_p) * Av}, {"alpha_v A_p", fabs(L->alpha_v) * Ap}, {"A_v", Av},
+        {"A_p*", A->A_p}, {"alpha_p* A_v*", fabs(A->lin.alpha_p) * A->A_v}, {"alpha_v* A_p*", fabs(A->lin.alpha_v) * A->A_p},
+        {"A_v*", A->A_v}, {"A13*", fabs(A->A13)}, {"A23*", fabs(A->A23)},
+    };
+    for (size_t i = 0; i < sizeof terms / sizeof terms[0]; i++)
+        if (!(terms[i].v <= big)) {
+            big = terms[i].v;
+            which = terms[i].name;
+        }
+    char fname[16];
+    for (int i = 1; i < SV_NFORCE; i++)
+        for (int k = 0; k < 2; k++) {
+            double v = fabs(k ? s->d.f[i].A2 : s->d.f[i].A1);
+            if (!(v <= big)) {
+                big = v;
+                snprintf(fname, sizeof fname, "A%d%d", k + 1, s->d.f[i].i);
+                which = fname;
+            }
+        }
+    if (!(big <= SV_SMALL_MAX))
+        add(&ws, "large-term", "large term: |%s| = %.4g exceeds %.2g (the terms of the closed form are assumed small, even where they cancel)", which, big, SV_SMALL_MAX);
+    /* the a-posteriori estimate */
+    double est[2], amp[2];
+    sv_validity_estimate(s, s->c.dtheta + M_PI / 6, est, amp);
+    const char *nm[2] = {"psi", "u"};
+    for (int k = 0; k < 2; k++)
+        if (!(est[k] <= SV_RESIDUAL_FRACTION * amp[k]))
+            add(&ws, k ? "residual-u" : "residual-psi",
+                "residual: the exact equations on the closed form estimate an error up to %.3g in %s over the slew and 1/12 orbit after it, %.3g of its response %.3g",
+                est[k], nm[k], amp[k] > 0 ? est[k] / amp[k] : HUGE_VAL, amp[k]);
+    return ws.n;
+}
+
+int sv_validity_warnings(const sv_solution *s, char out[][256], int max)
+{
+    sv_warning w[SV_MAXWARN];
+    int n = sv_validity_check(s, w, max < SV_MAXWARN ? max : SV_MAXWARN);
+    for (int i = 0; i < n; i++)
+        memcpy(out[i], w[i].text, sizeof w[i].text);
     return n;
+}
+
+int sv_closed_form_bad(const sv_comparison *cmp)
+{
+    return cmp->psi.max > SV_BAD_FRACTION * cmp->psi.amplitude || cmp->u.max > SV_BAD_FRACTION * cmp->u.amplitude;
 }

@@ -1,23 +1,60 @@
-/* validity.h -- when the assumptions of Butenin's method are strained.
+/* validity.h -- when the closed form that is printed may be wrong.
  *
- * Contract: sv_validity_warnings fills up to max one-line warnings (no
- * trailing newline), each naming the quantity and its value:
- *  - a forcing frequency omega_i within SV_NEAR_RESONANCE (relative) of
- *    omega_p or omega_v (a small Delta_i: the forced and free terms are large
- *    and nearly cancel, as in Case 8);
- *  - |psi~| or |u| of the closed form leaving SV_SMALL_MAX during the slew
- *    (the expansions (24) assume small values);
- *  - Delta theta/2 pi above SV_SLEW_FRACTION_MAX (the linearisation (29)).
- * Returns the number of warnings. */
+ * The rule is measured (issue 9): on random spacecraft (randcase.h) the
+ * closed form (51)/(52) is compared with the numerical solution of (12)-(15)
+ * from 0 to Delta theta + pi/6; it is bad when its largest error in psi or
+ * in u exceeds SV_BAD_FRACTION of that coordinate's response (half the
+ * peak-to-peak of the numerical solution).  `sweep --random N` reports the
+ * share of bad closed forms that get at least one warning (the catch rate,
+ * target >= 99 %) and the share of good ones that do (false flags).
+ *
+ * Contract: sv_validity_check fills up to max warnings, each a short code
+ * and one line of text (no trailing newline) naming the quantity and its
+ * value; returns their number.  sv_validity_warnings gives the texts only.
+ * The rules (README "Validity warnings"), each with its code:
+ *  - residual-psi, residual-u: the a-posteriori estimate of sv_validity_estimate
+ *    over the slew and 1/12 orbit after it above SV_RESIDUAL_FRACTION of the
+ *    closed form's own response;
+ *  - resonance: a forcing frequency |omega_i| (negative ones too: a slew
+ *    with negative Delta alpha is as resonant as its mirror) within
+ *    SV_NEAR_RESONANCE of omega_p or omega_v;
+ *  - large-pitch, large-vibration: |psi~| or |u| of (51) during the slew
+ *    above SV_SMALL_MAX; large-pitch-after, large-vibration-after: the
+ *    amplitudes of (52) after it above SV_SMALL_MAX; large-term: a single
+ *    term of the printed forms above SV_SMALL_MAX (even where terms cancel).
+ * The limits are measured (sweep --random): the residual estimate catches
+ * the bad closed forms; the paper's implicit "small" of 0.2 would flag most
+ * good ones (good closed forms reach |psi~| = 1.5), a resonance window of
+ * 5 % and the old long-slew rule (Delta theta/2pi > 0.1) flagged good ones
+ * and caught none that the residual misses, so the window is 1 % and the
+ * slew length is left to the residual. */
 #ifndef SV_VALIDITY_H
 #define SV_VALIDITY_H
 
 #include "butenin.h"
+#include "compare.h"
 
-#define SV_NEAR_RESONANCE 0.05
-#define SV_SMALL_MAX 0.2
-#define SV_SLEW_FRACTION_MAX 0.1
+#define SV_NEAR_RESONANCE 0.01
+#define SV_SMALL_MAX 1.0
+#define SV_BAD_FRACTION 0.2
+#define SV_MAXWARN 16
+#define SV_RESIDUAL_FRACTION 0.18
+#define SV_RESIDUAL_MAXPOINTS 200000
 
+typedef struct {
+    const char *code; /* e.g. "resonance", "large-pitch" */
+    char text[256];
+} sv_warning;
+
+int sv_validity_check(const sv_solution *s, sv_warning out[], int max);
+/* The a-posteriori estimate behind the residual warnings: the largest error
+   in psi (est[0]) and u (est[1]) over [0, end], and the closed form's own
+   response there (amp: half its peak-to-peak). */
+void sv_validity_estimate(const sv_solution *s, double end, double est[2], double amp[2]);
 int sv_validity_warnings(const sv_solution *s, char out[][256], int max);
+
+/* The measured rule's verdict: error above SV_BAD_FRACTION of the response
+   in psi or in u. */
+int sv_closed_form_bad(const sv_comparison *cmp);
 
 #endif

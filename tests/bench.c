@@ -106,7 +106,8 @@ int main(void)
         sv_buf_init(&b);
         double w0 = clk(CLOCK_MONOTONIC);
         long coarse;
-        MUST(sv_sweep(&c, SV_RAD_PAPER, SV_FORM_PAPER, SV_EOM_PAPER, v, 2, 0, jobs, 0, &b, &coarse, &e), e);
+        sv_sweep_opts so = {.mode = SV_RAD_PAPER, .form = SV_FORM_PAPER, .model = SV_EOM_PAPER, .jobs = jobs};
+        MUST(sv_sweep(&c, v, 2, &so, &b, &coarse, &e), e);
         double wall = clk(CLOCK_MONOTONIC) - w0;
         printf("sweep 40 x 40 around case 1, -j %d: %.2f s wall, %.0f points/s (100 x 100: %.1f s)\n", jobs, wall,
                1600 / wall, wall * 10000 / 1600);

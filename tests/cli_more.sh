@@ -74,7 +74,12 @@ done
 [ $rc = 0 ] && grep -q "slewvop: warning: cases/case8.ini: near resonance: omega_9 = 65.97" "$T/w" && ok "case 8 near-resonance warning" "paper-notes, issue 5" || bad "case8 warning" "issue 5" "rc=$rc $(cat "$T/w")"
 "$S" solve cases/case1.ini >/dev/null 2>"$T/w"; [ ! -s "$T/w" ] && ok "case 1: no warning" "issue 5" || bad "case1 warning" "issue 5" "$(cat "$T/w")"
 sed 's/^delta_theta = 10 deg$/delta_theta = 60 deg/' cases/case1.ini > "$T/long.ini"
-"$S" solve "$T/long.ini" >/dev/null 2>"$T/w"; grep -q "long slew: Delta theta/2pi = 0.1667" "$T/w" && ok "long-slew warning" "issue 5" || bad "long slew warning" "issue 5" "$(cat "$T/w")"
+# a long slew (Delta theta/2pi = 0.17) is warned about only when its closed form is
+# bad (issue 9: the long-slew rule flagged good closed forms, measured by sweep --random)
+"$S" solve "$T/long.ini" >/dev/null 2>"$T/w"
+lb=$("$S" compare "$T/long.ini" --to 1.5707963267948966 --format json 2>/dev/null | "$PY" -c 'import json,sys; d=json.load(sys.stdin); print(int(d["psi"]["max"] > 0.2 * d["psi"]["amplitude"] or d["u"]["max"] > 0.2 * d["u"]["amplitude"]))')
+lw=$(grep -c '^slewvop: warning: ' "$T/w"); [ "$lw" -gt 0 ] && lw=1
+[ "$lb" = "$lw" ] && ok "60 deg slew: warned ($lw) exactly when its closed form is bad ($lb)" "issue 9 measured rule" || bad "long slew warning" "issue 9" "bad $lb warned $lw: $(cat "$T/w")"
 # sweep: header, grid order, -j independence
 "$S" sweep cases/case1.ini --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4 -j 1 > "$T/s1"
 "$S" sweep cases/case1.ini --vary delta_theta=5deg:10deg:4 --vary r_v=60:120:4 -j 2 > "$T/s2"
