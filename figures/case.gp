@@ -5,12 +5,10 @@
 # data: `slewvop compare --format tsv` (theta psi_num psi_ana psi_lin u_num u_ana u_lin)
 set terminal cairolatex pdf size 15cm,10cm
 set output out
-set multiplot layout 2,1
-set lmargin 10
-set rmargin 2
+set multiplot layout 2,1 margins 0.12,0.98,0.11,0.91 spacing 0,0.05
 set xrange [0:30]
 set grid lc rgb '#dddddd'
-set key top right samplen 2
+set key at screen 0.55,0.995 center top horizontal samplen 2 width 1
 set arrow 1 from dt, graph 0 to dt, graph 1 nohead dt 2 lc rgb '#888888'
 set label 1 'end of slew' at dt, graph 0.93 offset 0.5,0 left
 set ylabel '$\psi$ (rad)'
