@@ -5,6 +5,7 @@
 #include "printer.h"
 #include <gsl/gsl_math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -99,9 +100,17 @@ static void formula(tr *t, const char *text, const char *tex)
 static void val(tr *t, const char *name, const char *texname, double v)
 {
     char u[128];
-    if (t->tex)
-        sv_buf_printf(t->b, "$%s = %.6g$\\quad\n", texname, v == 0 ? 0.0 : v);
-    else if (t->uni) {
+    if (t->tex) {
+        /* $name = number$, the number with 6 digits and x10^n */
+        char num[64];
+        snprintf(num, sizeof num, "%.6g", v == 0 ? 0.0 : v);
+        char *e = strchr(num, 'e');
+        if (e) {
+            *e = '\0';
+            sv_buf_printf(t->b, "$%s = %s\\times10^{%d}$\\quad\n", texname, num, atoi(e + 1));
+        } else
+            sv_buf_printf(t->b, "$%s = %s$\\quad\n", texname, num);
+    } else if (t->uni) {
         /* pad by characters, not bytes */
         const char *n = unicode(name, u, sizeof u);
         size_t chars = 0;
@@ -304,7 +313,15 @@ int sv_trace_ex(sv_buf *b, const sv_solution *s, const sv_trace_opts *opt, sv_er
     for (int i = 0; i < SV_NFORCE; i++) {
         const sv_forcing *f = &d->f[i];
         if (tex)
-            sv_buf_printf(b, "%d & %.6g & %.6g & %.6g & %.6g\\\\\n", f->i, f->omega, f->gamma == 0 ? 0.0 : f->gamma, f->D1, f->D2 == 0 ? 0.0 : f->D2);
+        {
+            double row[4] = {f->omega, f->gamma, f->D1, f->D2};
+            sv_buf_printf(b, "%d", f->i);
+            for (int k = 0; k < 4; k++) {
+                sv_buf_puts(b, " & ");
+                sv_tex_number(b, row[k], 6);
+            }
+            sv_buf_puts(b, "\\\\\n");
+        }
         else
             sv_buf_printf(b, "  i=%d  omega=%-12.8g gamma=%-12.8g D1=%-14.8g D2=%.8g\n", f->i, f->omega, f->gamma == 0 ? 0.0 : f->gamma, f->D1, f->D2 == 0 ? 0.0 : f->D2);
     }
@@ -353,7 +370,15 @@ int sv_trace_ex(sv_buf *b, const sv_solution *s, const sv_trace_opts *opt, sv_er
         double e2 = (L->C23 - w2 * L->C21) * f->A1 + (L->C24 - w2 * L->C22) * f->A2 - f->D2;
         worst = fmax(worst, (fabs(e1) + fabs(e2)) / (fabs(f->D1) + fabs(f->D2)));
         if (tex)
-            sv_buf_printf(b, "%d & %.6g & %.6g & %.6g\\\\\n", f->i, f->Delta, f->A1, f->A2);
+        {
+            double row[3] = {f->Delta, f->A1, f->A2};
+            sv_buf_printf(b, "%d", f->i);
+            for (int k = 0; k < 3; k++) {
+                sv_buf_puts(b, " & ");
+                sv_tex_number(b, row[k], 6);
+            }
+            sv_buf_puts(b, "\\\\\n");
+        }
         else
             sv_buf_printf(b, "  i=%d  Delta_i=%-14.8g A1=%-14.8g A2=%.8g\n", f->i, f->Delta, f->A1, f->A2);
     }
