@@ -61,3 +61,7 @@ for da in 14.7 -14.7; do
     "$S" solve "$T/m.ini" 2>&1 >/dev/null | grep -q "near resonance: omega_4 = -\{0,1\}1.47049 is within 0.34% of omega_p" \
         && ok "delta_alpha = $da deg: omega_4 near omega_p warned" "issue 9: negative frequencies" || bad "resonance at delta_alpha = $da" "issue 9" "no warning"
 done
+# the same bytes whatever the number of threads
+"$S" sweep cases/case1.ini --random 20 --seed 3 -j 1 > "$T/j1" 2>/dev/null
+"$S" sweep cases/case1.ini --random 20 --seed 3 -j 2 > "$T/j2" 2>/dev/null
+cmp -s "$T/j1" "$T/j2" && [ "$(grep -vc '^#' "$T/j1")" = 20 ] && ok "sweep --random: the same bytes with -j 1 and -j 2" "brief: determinism" || bad "sweep --random determinism" "brief" "differ"
