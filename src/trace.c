@@ -78,7 +78,8 @@ static void head(tr *t, const char *eqs, const char *title, const char *what, co
     t->step++;
     char u[1024];
     if (t->tex)
-        sv_buf_printf(t->b, "\n\\paragraph{Step %d: %s, %s.} %s\n", t->step, title, eqs, texwhat);
+        sv_buf_printf(t->b, "\n\\paragraph{Step %d: %s, %s.} %s\n", t->step, title,
+                      strcmp(eqs, "(40) at theta = 0") == 0 ? "(40) at $\\theta=0$" : eqs, texwhat);
     else
         sv_buf_printf(t->b, "\nStep %d  %s  %s\n  %s\n", t->step, eqs, title, TXT(t, what, u));
 }
