@@ -67,6 +67,7 @@ typedef struct {
     long modes;         /* --modes (0: not given, one mode) */
     long random;        /* sweep --random N (0: not given) */
     unsigned long seed; /* sweep --seed S (default 1) */
+    int seed_given;
     sv_form form;
     int handover_exact;
     sv_consts_set consts;                 /* --constants (default printed) */
@@ -335,7 +336,10 @@ static const char help_trace[] =
     "                computed by slewvop and checks of it by another route:\n"
     "                1 omega_p, omega_v by (41)-(42); 2 alpha_v by (43) printed\n"
     "                and corrected; 3 A15, A25 by Cramer's rule; 4 cycles of each\n"
-    "                mode during the slew; 5 the slew duration of resonance.\n";
+    "                mode during the slew; 5 the slew duration of resonance.\n"
+    "  --model paper|derived, --constants printed|authors, --start\n"
+    "                as for solve (--model full has no closed form)\n"
+    "  --radians, -o as for integrate\n";
 
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
@@ -406,7 +410,8 @@ static const char help_params[] =
     "beam_length l in m, J01..J03 in kg m^2, EI in N m^2 or clamped_frequency in\n"
     "Hz, altitude in km; Earth's mu) also the physical values, the orbit rate\n"
     "and period, the slew's duration in seconds and what u means (tip\n"
-    "deflection = l u).  --format json: the same as one JSON object.\n";
+    "deflection = l u).  --format json: the same as one JSON object.\n"
+    "  --radians paper|exact  as for integrate (the slew's angles; default paper)\n";
 
 /* ---- options: each once ---- */
 
@@ -522,6 +527,7 @@ static int set_seed(opts *o, const char *val)
     if (int_in(o, "--seed", val, 0, 2147483647L, "2147483647", &n))
         return 1;
     o->seed = (unsigned long)n;
+    o->seed_given = 1;
     return 0;
 }
 
@@ -699,6 +705,13 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     }
     if (o->npos < cmd->npos)
         return usage(o, "missing argument%s (see --help)", cmd->npos > 1 ? "s" : "");
+    /* combinations that mean nothing: one error before any work */
+    if (o->form == SV_FORM_IMPROVED && o->model != SV_EOM_PAPER)
+        return usage(o, "--form improved is built on the paper's (12)-(15) only (use --model paper)");
+    if (o->seed_given && !o->random)
+        return usage(o, "--seed needs --random N (a --vary grid draws nothing)");
+    if (o->linear && o->form == SV_FORM_IMPROVED)
+        return usage(o, "--linear evaluates (40), which has no --form; drop one of them");
     return 0;
 }
 

@@ -167,7 +167,16 @@ int sv_truncation(const sv_case *c, int n, double end, long points, sv_truncatio
         size_t k = 0;
         while (k + 1 < np && t[k] < c->dtheta)
             k++;
-        rc = after_frequencies(&s, sv_alpha_f(c), y[k * d], om, err);
+        /* The gravity-gradient torque has period pi in psi: reduce the
+           guess to [-pi/2, pi/2) (a tumbling start ends the slew far
+           from 0), and fall back to psi = 0 when Newton finds no centre
+           from there (an initial state can leave it near the unstable
+           psi = pi/2).  The after-slew equilibrium does not depend on the
+           initial state. */
+        double g = y[k * d] - M_PI * floor(y[k * d] / M_PI + 0.5);
+        rc = after_frequencies(&s, sv_alpha_f(c), g, om, err);
+        if (rc && g != 0)
+            rc = after_frequencies(&s, sv_alpha_f(c), 0.0, om, err);
         if (!rc) {
             r->omega_p = om[0];
             for (int j = 0; j < n; j++)

@@ -1,0 +1,55 @@
+#!/bin/bash
+# cli_review.sh SLEWVOP -- the review of issues 9-13 as a user: every option
+# of the commands table in its command's --help, option combinations that
+# mean nothing refused before any work, and the after-slew frequencies of
+# truncation independent of the initial state.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
+C=cases/case1.ini
+# 1. --help names every option the command takes (commands[] in src/cli.c)
+miss=""
+while IFS='|' read -r c opts; do
+    h=$("$S" "$c" --help); rc=$?
+    [ $rc = 0 ] || miss="$miss $c(rc=$rc)"
+    for o in $opts; do
+        printf '%s\n' "$h" | grep -q -- "$o\\b" || miss="$miss $c:$o"
+    done
+done < <(grep -oE '^ +\{"[a-z]+", cmd_[a-z_]+, [0-9], "[^"]*"' src/cli.c | sed -E 's/^ +\{"([a-z]+)", cmd_[a-z_]+, [0-9], "([^"]*)"/\1|\2/')
+[ -z "$miss" ] && ok "every command's --help exits 0 and names each of its options" "COMMON: every option has --help text" \
+    || bad "--help lacks options" "COMMON" "$miss"
+# 2. combinations that mean nothing: one line, before any work
+expect_error "sweep --form improved --model derived" "sweep: --form improved is built on the paper's (12)-(15) only" \
+    sweep $C --form improved --model derived --vary r_v=60:70:2
+expect_error "sweep --random --form improved --model full" "sweep: --form improved is built on the paper's (12)-(15) only" \
+    sweep $C --random 3 --form improved --model full
+expect_error "compare --form improved --model full" "compare: --form improved is built on the paper's (12)-(15) only" \
+    compare $C --form improved --model full
+expect_error "sweep --seed without --random" "sweep: --seed needs --random N" sweep $C --seed 3 --vary r_v=60:70:2
+expect_error "analytic --linear --form improved" "analytic: --linear evaluates (40), which has no --form" \
+    analytic $C --linear --form improved
+# 3. truncation: the after-slew linear frequencies are the model's at alpha_f,
+#    whatever the initial state (a tumbling start used to end the Newton
+#    search at an unstable equilibrium: "not a centre")
+"$S" truncation $C --format json > "$T/t0.json"
+for kv in "dpsi = 100" "psi = -1.5707963 rad" "du = 1000"; do
+    k=${kv%% *}
+    sed -E "s/^$k *=.*/$kv/" $C > "$T/c.ini"
+    if "$S" truncation "$T/c.ini" --format json > "$T/t1.json" 2>"$T/e"; then
+        /usr/bin/python3 - "$T/t0.json" "$T/t1.json" <<'PY' && ok "truncation with $kv: the frequencies of the nominal start (within 1e-8)" "after-slew equilibrium does not depend on the initial state" || bad "truncation $kv" "equilibrium" "frequencies differ"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+fa = [a["omega_p"]] + [m["omega"] for m in a["modes"]]
+fb = [b["omega_p"]] + [m["omega"] for m in b["modes"]]
+sys.exit(0 if all(abs(x - y) <= 1e-8 * abs(x) for x, y in zip(fa, fb)) else 1)
+PY
+    else
+        bad "truncation $kv" "after-slew equilibrium" "$(cat "$T/e")"
+    fi
+done
+# and a second route: frequencies --model full linearises the same model
+wp=$("$S" frequencies $C --model full --format json | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["omega_p"])' 2>/dev/null)
+tp=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["omega_p"])' "$T/t0.json")
+awk -v a="$wp" -v b="$tp" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d < 1e-6) }' \
+    && ok "truncation omega_p = frequencies --model full omega_p ($tp vs $wp)" "two linearisations of the full model" \
+    || bad "truncation omega_p" "two linearisations" "$tp vs $wp"
