@@ -415,7 +415,14 @@ memcheck: $(BUILD)/slewvop
 	for c in "integrate cases/case1.ini --points 51" "solve cases/case1.ini" "solve cases/case8.ini --format json" \
 	         "solve cases/case2.ini --format tex" "analytic cases/case3.ini --points 51" \
 	         "check cases/case1.ini paper/case1.printed" "compare cases/case4.ini --points 201" "trace cases/case1.ini" \
-	         "sweep cases/case1.ini --vary r_v=60:70:2 -j 2" "integrate cases/nope.ini"; do \
+	         "sweep cases/case1.ini --vary r_v=60:70:2 -j 2" "integrate cases/nope.ini" \
+	         "params cases/physical.ini --format json" "warmup --points 101 --format json" \
+	         "budget cases/case1.ini --format json" "frequencies cases/case1.ini --model full" \
+	         "truncation cases/case1.ini --modes 2 --points 201" "check cases/case1.ini paper/case1.printed --scan beta1=0.78:0.80:3" \
+	         "check cases/case2.ini paper/case2.printed --with-printed-rates --constants authors" \
+	         "solve cases/case1.ini --model derived --form paper --format json" "solve cases/case3.ini --form improved" \
+	         "compare cases/case1.ini --model full --handover exact --points 201" "trace cases/case1.ini --explain --exercise 3" \
+	         "sweep cases/case1.ini --random 2 --seed 3 -j 2" "integrate cases/case1.ini --model full --modes 3 --points 51"; do \
 	  rc=0; $$V $(SV) $$c > /dev/null 2>$(BUILD)/memcheck.err || rc=$$?; \
 	  if [ $$rc = 99 ]; then cat $(BUILD)/memcheck.err; echo "memcheck: FAIL $$c"; exit 1; fi; \
 	  echo "memcheck: clean: slewvop $$c (exit $$rc)"; \

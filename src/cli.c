@@ -581,7 +581,7 @@ static int set_constants(opts *o, const char *val)
 static int set_scan(opts *o, const char *val)
 {
     if (o->nscan >= SV_SCAN_MAXKEYS)
-        return usage(o, "--scan: at most %d", SV_SCAN_MAXKEYS);
+        return usage(o, "--scan: at most %d flags (a grid of up to %d keys)", SV_SCAN_MAXKEYS, SV_SCAN_MAXKEYS);
     o->scan[o->nscan++] = val;
     return 0;
 }

@@ -53,3 +53,5 @@ tp=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["o
 awk -v a="$wp" -v b="$tp" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d < 1e-6) }' \
     && ok "truncation omega_p = frequencies --model full omega_p ($tp vs $wp)" "two linearisations of the full model" \
     || bad "truncation omega_p" "two linearisations" "$tp vs $wp"
+expect_error "check: a fourth --scan" "check: --scan: at most 3 flags (a grid of up to 3 keys)" \
+    check $C paper/case1.printed --scan beta1=0.78:0.80:2 --scan beta2=0.5:0.6:2 --scan r_v=59:61:2 --scan J01=0.1:0.2:2
