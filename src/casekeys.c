@@ -73,8 +73,11 @@ void sv_case_key_set(sv_case *c, const sv_case_key *k, double x, int is_deg, sv_
 
 int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen)
 {
-    int bad = k->lo_open ? !(v > k->lo) : !(v >= k->lo);
-    if (!bad && v <= k->hi)
+    /* an angle's closed limits allow the paper's rounding to 4-decimal
+       radians (--radians paper): 360 deg is 6.2832 rad > 2 pi */
+    double slack = k->unit == SV_UNIT_ANGLE ? 5e-5 : 0;
+    int bad = k->lo_open ? !(v > k->lo) : !(v >= k->lo - slack);
+    if (!bad && v <= k->hi + slack)
         return 0;
     snprintf(why, whylen, "value %.6g out of range %s%.6g, %.6g]%s", v, k->lo_open ? "(" : "[", k->lo, k->hi,
              k->unit == SV_UNIT_ANGLE ? " rad" : "");

@@ -60,7 +60,10 @@ double sv_case_key_get_deg(const sv_case *c, const sv_case_key *k);
 void sv_case_key_set(sv_case *c, const sv_case_key *k, double value, int is_deg, sv_radians_mode mode);
 
 /* 0 when v is inside the key's range; else -1 with the reason
-   "value V out of range (LO, HI]" (and " rad" for angles) in why. */
+   "value V out of range (LO, HI]" (and " rad" for angles) in why.  An
+   angle's closed limits are widened by 5e-5 rad, half a unit of the 4th
+   decimal: a degree value at the limit (360 deg) rounded to 4-decimal
+   radians as the paper does (6.2832) stays inside. */
 int sv_case_key_check(const sv_case_key *k, double v, char *why, size_t whylen);
 
 /* The number syntax of case files, also for --vary, --to and --tol: an

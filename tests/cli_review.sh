@@ -55,3 +55,16 @@ awk -v a="$wp" -v b="$tp" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" 
     || bad "truncation omega_p" "two linearisations" "$tp vs $wp"
 expect_error "check: a fourth --scan" "check: --scan: at most 3 flags (a grid of up to 3 keys)" \
     check $C paper/case1.printed --scan beta1=0.78:0.80:2 --scan beta2=0.5:0.6:2 --scan r_v=59:61:2 --scan J01=0.1:0.2:2
+# 4. an angle at the limit of its range in degrees (360 deg) is inside it
+#    after the paper's rounding to 4-decimal radians (6.2832 > 2 pi); past
+#    the limit it is still an error
+sed -E 's/^delta_alpha *=.*/delta_alpha = 360 deg/; s/^alpha0 *=.*/alpha0 = -360 deg/' $C > "$T/edge.ini"
+"$S" solve "$T/edge.ini" --format json > "$T/edge.json" 2>/dev/null && /usr/bin/python3 -m json.tool "$T/edge.json" >/dev/null \
+    && ok "delta_alpha = 360 deg, alpha0 = -360 deg: solved (range [-2 pi, 2 pi] plus the 4-decimal rounding)" "casekeys.h range" \
+    || bad "360 deg at the limit" "casekeys.h range" "refused"
+"$S" sweep $C --vary delta_alpha=-360deg:360deg:3 --points 201 -j 1 > "$T/sw" 2>"$T/e" && [ "$(grep -vc '^#' "$T/sw")" = 3 ] \
+    && ok "sweep --vary delta_alpha=-360deg:360deg:3: three rows" "casekeys.h range" || bad "sweep to 360 deg" "casekeys.h range" "$(cat "$T/e")"
+sed -E 's/^delta_alpha *=.*/delta_alpha = 360.01 deg/' $C > "$T/past.ini"
+expect_error "delta_alpha = 360.01 deg" "$T/past.ini:12: delta_alpha: value 6.2834 out of range" solve "$T/past.ini"
+sed -E 's/^delta_alpha *=.*/delta_alpha = 6.28325 rad/' $C > "$T/past.ini"
+expect_error "delta_alpha = 6.28325 rad" "$T/past.ini:12: delta_alpha: value 6.28325 out of range" solve "$T/past.ini"
