@@ -209,14 +209,16 @@ static const char help_solve[] =
     "                  first-order state of the whole residual of (12)-(13) on\n"
     "                  (40) and read off without the gyroscopically forced\n"
     "                  velocity (see src/improved.h).  Also for analytic,\n"
-    "                  compare, trace, sweep.\n"
+    "                  compare, trace, sweep; --model paper only.\n"
     "  --constants printed|authors\n"
     "                  the constants of Section 3: as printed (default; beta1 =\n"
     "                  0.7830, beta2 = 0.5688) or what the evidence says the\n"
     "                  authors' program used (errata row A1): beta1 = 0.7930 (a\n"
     "                  one-digit slip), beta2 = int xi Psi1 from the printed\n"
     "                  lambda1, sigma1 (0.568822).  Also for analytic, check,\n"
-    "                  compare, trace, sweep (the exact equations too).\n"
+    "                  compare, trace, sweep (the exact equations too);\n"
+    "                  --model paper only (derived and full compute their\n"
+    "                  constants from the mode shape).\n"
     "  -o FILE         write FILE atomically instead of stdout\n";
 
 static const char help_analytic[] =
@@ -708,6 +710,9 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     /* combinations that mean nothing: one error before any work */
     if (o->form == SV_FORM_IMPROVED && o->model != SV_EOM_PAPER)
         return usage(o, "--form improved is built on the paper's (12)-(15) only (use --model paper)");
+    if (o->consts == SV_CONSTS_AUTHORS && o->model != SV_EOM_PAPER)
+        return usage(o, "--constants authors reads the printed constants of (12)-(15); --model %s computes its "
+                     "own from the mode shape (use --model paper)", o->model == SV_EOM_FULL ? "full" : "derived");
     if (o->seed_given && !o->random)
         return usage(o, "--seed needs --random N (a --vary grid draws nothing)");
     if (o->linear && o->form == SV_FORM_IMPROVED)

@@ -68,3 +68,12 @@ sed -E 's/^delta_alpha *=.*/delta_alpha = 360.01 deg/' $C > "$T/past.ini"
 expect_error "delta_alpha = 360.01 deg" "$T/past.ini:12: delta_alpha: value 6.2834 out of range" solve "$T/past.ini"
 sed -E 's/^delta_alpha *=.*/delta_alpha = 6.28325 rad/' $C > "$T/past.ini"
 expect_error "delta_alpha = 6.28325 rad" "$T/past.ini:12: delta_alpha: value 6.28325 out of range" solve "$T/past.ini"
+# 5. --constants authors is a reading of the printed constants of (12)-(15):
+#    the derived and full models compute theirs (it changed no number there,
+#    yet was labelled "constants": "authors")
+for c in solve compare trace; do
+    expect_error "$c --constants authors --model derived" "$c: --constants authors reads the printed constants of (12)-(15); --model derived" \
+        $c $C --constants authors --model derived
+done
+expect_error "sweep --constants authors --model full" "sweep: --constants authors reads the printed constants of (12)-(15); --model full" \
+    sweep $C --constants authors --model full --vary r_v=60:70:2
