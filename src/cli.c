@@ -710,6 +710,9 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     /* combinations that mean nothing: one error before any work */
     if (o->form == SV_FORM_IMPROVED && o->model != SV_EOM_PAPER)
         return usage(o, "--form improved is built on the paper's (12)-(15) only (use --model paper)");
+    if (o->start == SV_STATE_DERIVATIVE && o->form == SV_FORM_IMPROVED)
+        return usage(o, "--start derivative reads the paper form's hand-over; --form improved hands over its own "
+                     "first-order state (src/improved.h)");
     if (o->consts == SV_CONSTS_AUTHORS && o->model != SV_EOM_PAPER)
         return usage(o, "--constants authors reads the printed constants of (12)-(15); --model %s computes its "
                      "own from the mode shape (use --model paper)", o->model == SV_EOM_FULL ? "full" : "derived");

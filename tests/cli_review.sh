@@ -77,3 +77,6 @@ for c in solve compare trace; do
 done
 expect_error "sweep --constants authors --model full" "sweep: --constants authors reads the printed constants of (12)-(15); --model full" \
     sweep $C --constants authors --model full --vary r_v=60:70:2
+# 6. --start derivative changed nothing with --form improved (its hand-over is its own)
+expect_error "solve --form improved --start derivative" "solve: --start derivative reads the paper form's hand-over" \
+    solve $C --form improved --start derivative
