@@ -53,7 +53,15 @@ int main(void)
         rc = parse_with(k->name, v, &c, &e);
         snprintf(name, sizeof name, "%s: upper end %g accepted", k->name, k->hi);
         check_true(name, rc == 0, "range is (lo, hi] or [lo, hi]", rc ? e.msg : "ok");
-        snprintf(v, sizeof v, "%.17g%s", k->hi * (1 + 1e-9) + 1e-9, angle ? " rad" : "");
+        /* an angle's limits allow the paper's rounding to 4 decimals
+           (casekeys.h): hi + 4e-5 rad accepted, past hi + 5e-5 refused */
+        if (angle) {
+            snprintf(v, sizeof v, "%.17g rad", k->hi + 4e-5);
+            rc = parse_with(k->name, v, &c, &e);
+            snprintf(name, sizeof name, "%s: %g + 4e-5 rad (within the 4-decimal rounding) accepted", k->name, k->hi);
+            check_true(name, rc == 0, "casekeys.h: slack 5e-5 rad", rc ? e.msg : "ok");
+        }
+        snprintf(v, sizeof v, "%.17g%s", angle ? k->hi + 5e-5 + 1e-9 : k->hi * (1 + 1e-9) + 1e-9, angle ? " rad" : "");
         rc = parse_with(k->name, v, &c, &e);
         snprintf(name, sizeof name, "%s: just above %g refused with line and key", k->name, k->hi);
         char want[80];
