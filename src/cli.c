@@ -372,7 +372,9 @@ static const char help_sweep[] =
     "  --form paper|improved  which closed form (see solve --help; default paper)\n"
     "  --constants printed|authors  as for solve\n"
     "  --model paper|derived|full  the equations (see compare --help; default\n"
-    "        paper); other than paper, a first line '# model: NAME'\n";
+    "        paper); other than paper, a first line '# model: NAME'\n"
+    "  A reading other than the default is named in the first lines:\n"
+    "        '# model: NAME', '# form: improved', '# constants: authors'\n";
 
 static const char help_truncation[] =
     "usage: slewvop truncation CASE.ini [--modes N] [--to END] [--points N]\n"

@@ -318,13 +318,19 @@ int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts 
     *coarse = 0;
     for (long idx = 0; idx < total; idx++)
         *coarse += x.res[idx].coarse;
+    /* what is not the default is named, so that a saved table tells its
+       reading (the default output stays as it was) */
+    if (o->model != SV_EOM_PAPER)
+        sv_buf_printf(out, "# model: %s\n", sv_eom_kind_name(o->model));
+    if (o->form == SV_FORM_IMPROVED)
+        sv_buf_puts(out, "# form: improved\n");
+    if (base->consts.set != SV_CONSTS_PRINTED)
+        sv_buf_printf(out, "# constants: %s\n", sv_consts_set_name(base->consts.set));
     if (o->random) {
         random_rows(&x, out);
         free(x.res);
         return 0;
     }
-    if (o->model != SV_EOM_PAPER) /* the default output stays as it was */
-        sv_buf_printf(out, "# model: %s\n", sv_eom_kind_name(o->model));
     sv_buf_puts(out, "#");
     for (int k = 0; k < nv; k++)
         sv_buf_printf(out, " %s%s", v[k].key, v[k].angle ? (v[k].is_deg ? "[deg]" : "[rad]") : "");

@@ -204,6 +204,10 @@ void sv_truncation_print(sv_buf *b, int json, const char *casefile, const sv_tru
     sv_buf_puts(b, "mode  omega (after slew)  peak |u_j|    ratio to mode 1\n");
     for (int j = 0; j < r->n; j++)
         sv_buf_printf(b, "%-4d  %-18.6f  %-12.4e  %.4e\n", j + 1, r->omega[j], r->peak[j], r->ratio[j]);
-    sv_buf_printf(b, "largest change that modes 2..%d make: psi %.4e rad, tip deflection/l %.4e\n", r->n,
-                  r->psi_change_max, r->tip_change_max);
+    if (r->n == 1)
+        sv_buf_printf(b, "one mode against one: no change (psi %.4e rad, tip deflection/l %.4e)\n", r->psi_change_max,
+                      r->tip_change_max);
+    else
+        sv_buf_printf(b, "largest change that modes 2..%d make: psi %.4e rad, tip deflection/l %.4e\n", r->n,
+                      r->psi_change_max, r->tip_change_max);
 }

@@ -80,3 +80,17 @@ expect_error "sweep --constants authors --model full" "sweep: --constants author
 # 6. --start derivative changed nothing with --form improved (its hand-over is its own)
 expect_error "solve --form improved --start derivative" "solve: --start derivative reads the paper form's hand-over" \
     solve $C --form improved --start derivative
+# 7. sweep names a reading other than the default in its first lines (a saved
+#    table of --form improved or --constants authors looked like the paper's)
+"$S" sweep $C --vary r_v=60:70:2 --points 201 -j 1 > "$T/s0" 2>/dev/null
+"$S" sweep $C --vary r_v=60:70:2 --points 201 -j 1 --form improved --constants authors > "$T/s1" 2>/dev/null
+[ "$(head -1 "$T/s0")" = "# r_v psi_max psi_rel u_max u_rel status" ] \
+    && [ "$(sed -n 1,2p "$T/s1" | tr '\n' '|')" = "# form: improved|# constants: authors|" ] \
+    && [ "$(sed -n 3p "$T/s1")" = "# r_v psi_max psi_rel u_max u_rel status" ] \
+    && ok "sweep: '# form: improved', '# constants: authors' above the header; the default has none" "sweep --help" \
+    || bad "sweep reading lines" "sweep --help" "$(head -3 "$T/s1" | tr '\n' '|')"
+"$S" sweep $C --random 2 --model derived --constants printed -j 1 2>/dev/null | head -1 | grep -qx '# model: derived' \
+    && ok "sweep --random --model derived: '# model: derived' first" "sweep --help" || bad "sweep --random model line" "sweep --help" "none"
+# 8. truncation --modes 1 said "modes 2..1"
+"$S" truncation $C --modes 1 2>/dev/null | tail -1 | grep -q '^one mode against one: no change' \
+    && ok "truncation --modes 1: 'one mode against one', not 'modes 2..1'" "truncation text" || bad "truncation --modes 1" "truncation text" "$("$S" truncation $C --modes 1 | tail -1)"
