@@ -94,3 +94,37 @@ expect_error "solve --form improved --start derivative" "solve: --start derivati
 # 8. truncation --modes 1 said "modes 2..1"
 "$S" truncation $C --modes 1 2>/dev/null | tail -1 | grep -q '^one mode against one: no change' \
     && ok "truncation --modes 1: 'one mode against one', not 'modes 2..1'" "truncation text" || bad "truncation --modes 1" "truncation text" "$("$S" truncation $C --modes 1 | tail -1)"
+# 9. the README's examples ('    $ build/slewvop ...' and the lines below it)
+#    print what it shows ('...' alone skips lines, a line ending in '...' is a
+#    prefix); the check example's 'tail -1' had become the count line
+/usr/bin/python3 - "$S" <<'PY' && ok "README examples print what the README shows" "README.md" || bad "README examples" "README.md" "see above"
+import subprocess, sys
+S = sys.argv[1]
+lines = open("README.md", encoding="utf-8").read().split("\n")
+bad = 0
+i = 0
+while i < len(lines):
+    if not lines[i].startswith("    $ "):
+        i += 1
+        continue
+    cmd = lines[i][6:].replace("build/slewvop", S, 1)
+    want = []
+    i += 1
+    while i < len(lines) and lines[i].startswith("    ") and not lines[i].startswith("    $ "):
+        want.append(lines[i][4:])
+        i += 1
+    got = subprocess.run(cmd, shell=True, capture_output=True, text=True).stdout.split("\n")
+    k = 0
+    for w in want:
+        if w == "...":
+            continue
+        pre = w[:-3].rstrip() if w.endswith("...") else None
+        while k < len(got) and not (got[k].startswith(pre) if pre is not None else got[k] == w):
+            k += 1
+        if k == len(got):
+            print("README example '%s': no line %r in order" % (cmd, w))
+            bad = 1
+            break
+        k += 1
+sys.exit(bad)
+PY
