@@ -936,6 +936,12 @@ static int cmd_check(opts *o)
     if (o->nscan) {
         if (o->printed_rates)
             return usage(o, "--scan and --with-printed-rates do not combine");
+        /* the printed file's own errors (an unknown header key) name it,
+           not the case file that a failing scan names */
+        sv_check_result pre;
+        if (sv_check(&s, &p, &L, tag, &pre, &e))
+            return report(o->pos[1], &e);
+        sv_check_result_free(&pre);
         sv_scan_axis ax[SV_SCAN_MAXKEYS];
         for (int k = 0; k < o->nscan; k++) {
             if (sv_scan_parse(o->scan[k], &ax[k], &e))

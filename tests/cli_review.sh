@@ -128,3 +128,10 @@ while i < len(lines):
         k += 1
 sys.exit(bad)
 PY
+# 10. check --scan: an error of the printed file names the printed file
+#     (it named the case file: 'cases/case1.ini:5: epsilonx: unknown header key')
+sed 's/^epsilon = 0.02/epsilonx = 0.02/' paper/case1.printed > "$T/pp.printed"
+expect_error "check --scan, unknown header key of the printed file" "$T/pp.printed:5: epsilonx: unknown header key" \
+    check $C "$T/pp.printed" --ledger paper/errata.tsv --scan beta1=0.78:0.80:3
+expect_error "check, unknown header key of the printed file" "$T/pp.printed:5: epsilonx: unknown header key" \
+    check $C "$T/pp.printed" --ledger paper/errata.tsv
