@@ -133,6 +133,7 @@ static void point_case(const sweep_ctx *x, long idx, sv_case *c)
 {
     if (x->random) {
         sv_random_case(x->seed, idx, x->mode, c);
+        c->consts = x->base->consts; /* --constants (not in the file) applies too */
         return;
     }
     *c = *x->base;

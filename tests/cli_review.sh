@@ -135,3 +135,10 @@ expect_error "check --scan, unknown header key of the printed file" "$T/pp.print
     check $C "$T/pp.printed" --ledger paper/errata.tsv --scan beta1=0.78:0.80:3
 expect_error "check, unknown header key of the printed file" "$T/pp.printed:5: epsilonx: unknown header key" \
     check $C "$T/pp.printed" --ledger paper/errata.tsv
+# 11. sweep --random applies --constants authors (the random spacecraft were
+#     built without it: the rows were those of the printed constants)
+"$S" sweep $C --random 4 --seed 2 -j 1 2>/dev/null | grep -v '^#' | cut -f15,16 > "$T/rp"
+"$S" sweep $C --random 4 --seed 2 -j 1 --constants authors 2>/dev/null | grep -v '^#' | cut -f15,16 > "$T/ra"
+n=$(paste "$T/rp" "$T/ra" | awk -F'\t' '$1 != "-" && $1 != $3 { k++ } END { print k + 0 }')
+[ "$n" -ge 2 ] && ok "sweep --random --constants authors: $n of 4 rows' psi_rel differ from the printed constants'" "issue 10 s2" \
+    || bad "sweep --random --constants" "issue 10 s2" "only $n rows differ"
