@@ -945,7 +945,7 @@ static int cmd_check(opts *o)
         sv_scan_axis ax[SV_SCAN_MAXKEYS];
         for (int k = 0; k < o->nscan; k++) {
             if (sv_scan_parse(o->scan[k], &ax[k], &e))
-                return report(NULL, &e);
+                return usage(o, "%s", e.msg); /* "check: --scan: ...", like the other flags */
             for (int j = 0; j < k; j++)
                 if (strcmp(ax[j].v.key, ax[k].v.key) == 0)
                     return usage(o, "--scan: '%s' given twice", ax[k].v.key);

@@ -76,8 +76,8 @@ import json, sys
 d = json.load(open('$T/g.json'))
 sys.exit(0 if len(d['points']) == 9 and d['constants'] == 'printed' and len(d['numbers']) == 66 else 1)" \
     && ok "scan grid 3x3 as JSON: 9 points, 66 numbers" "scan --format json" || bad "scan json" "scan" "parse"
-expect_error "scan: unknown key" "--scan: unknown key 'nope'" check cases/case1.ini paper/case1.printed --scan nope=1:2:3
-expect_error "scan: bad N" "--scan: 'beta1=0.7:0.8:0': N must be" check cases/case1.ini paper/case1.printed --scan beta1=0.7:0.8:0
+expect_error "scan: unknown key" "check: --scan: unknown key 'nope'" check cases/case1.ini paper/case1.printed --scan nope=1:2:3
+expect_error "scan: bad N" "check: --scan: 'beta1=0.7:0.8:0': N must be" check cases/case1.ini paper/case1.printed --scan beta1=0.7:0.8:0
 expect_error "scan: twice" "check: --scan: 'beta1' given twice" check cases/case1.ini paper/case1.printed --scan beta1=0.7:0.8:2 --scan beta1=0.7:0.8:2
 expect_error "constants: bad word" "solve: --constants: 'mine' is not printed or authors" solve cases/case1.ini --constants mine
 
