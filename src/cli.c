@@ -950,6 +950,11 @@ static int cmd_check(opts *o)
                 if (strcmp(ax[j].v.key, ax[k].v.key) == 0)
                     return usage(o, "--scan: '%s' given twice", ax[k].v.key);
         }
+        long total = 1;
+        for (int k = 0; k < o->nscan; k++)
+            total *= ax[k].v.n;
+        if (total > SV_SCAN_MAXPOINTS) /* a usage error, not the case file's */
+            return usage(o, "--scan: %ld grid points is more than %d", total, SV_SCAN_MAXPOINTS);
         char label[2100];
         snprintf(label, sizeof label, "%s %s", o->pos[0], o->pos[1]);
         sv_scan_job job = {&c, o->rad, {.state = o->start, .model = o->model}, &p, &L, tag, label, json,

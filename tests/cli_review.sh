@@ -142,3 +142,5 @@ expect_error "check, unknown header key of the printed file" "$T/pp.printed:5: e
 n=$(paste "$T/rp" "$T/ra" | awk -F'\t' '$1 != "-" && $1 != $3 { k++ } END { print k + 0 }')
 [ "$n" -ge 2 ] && ok "sweep --random --constants authors: $n of 4 rows' psi_rel differ from the printed constants'" "issue 10 s2" \
     || bad "sweep --random --constants" "issue 10 s2" "only $n rows differ"
+expect_error "check --scan: a grid above the limit is a usage error" "check: --scan: 100000000 grid points is more than 100000" \
+    check $C paper/case1.printed --scan beta1=0.78:0.8:10000 --scan beta2=0.5:0.6:10000
