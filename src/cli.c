@@ -1080,7 +1080,7 @@ static int cmd_sweep(opts *o)
     sv_error e;
     for (int k = 0; k < o->nvary; k++)
         if (sv_vary_parse(o->vary[k], &v[k], &e))
-            return report(NULL, &e);
+            return usage(o, "%s", e.msg); /* "sweep: --vary: ...", like the other flags */
     if (o->nvary == 2 && strcmp(v[0].key, v[1].key) == 0)
         return usage(o, "--vary: '%s' given twice", v[0].key);
     sv_case c;
@@ -1095,7 +1095,7 @@ static int cmd_sweep(opts *o)
                         .seed = o->seed ? o->seed : 1};
     if (sv_sweep(&c, v, o->nvary, &so, &b, &coarse, &e)) {
         sv_buf_free(&b);
-        return report(NULL, &e);
+        return usage(o, "%s", e.msg);
     }
     if (coarse)
         fprintf(stderr, "slewvop: warning: %s: --points %ld is too coarse at %ld grid point%s: fewer than %d points per "

@@ -119,10 +119,10 @@ for c in integrate compare; do
     expect_error "$c: --stepper euler" "$c: --stepper: unknown stepper 'euler'" $c "$G" --stepper euler
 done
 expect_error "sweep: no --vary" "sweep: --vary KEY=FROM:TO:N is required" sweep "$G"
-expect_error "sweep: bad --vary" "--vary: 'r_v' is not KEY=FROM:TO:N" sweep "$G" --vary r_v
-expect_error "sweep: unknown key" "--vary: unknown key 'speed'" sweep "$G" --vary speed=1:2:3
-expect_error "sweep: angle without unit" "--vary: 'delta_theta=5:10:3': an angle needs the unit deg or rad" sweep "$G" --vary delta_theta=5:10:3
-expect_error "sweep: N = 0" "--vary: 'r_v=60:70:0': N must be an integer" sweep "$G" --vary r_v=60:70:0
+expect_error "sweep: bad --vary" "sweep: --vary: 'r_v' is not KEY=FROM:TO:N" sweep "$G" --vary r_v
+expect_error "sweep: unknown key" "sweep: --vary: unknown key 'speed'" sweep "$G" --vary speed=1:2:3
+expect_error "sweep: angle without unit" "sweep: --vary: 'delta_theta=5:10:3': an angle needs the unit deg or rad" sweep "$G" --vary delta_theta=5:10:3
+expect_error "sweep: N = 0" "sweep: --vary: 'r_v=60:70:0': N must be an integer" sweep "$G" --vary r_v=60:70:0
 expect_error "sweep: -j 0" "sweep: -j: '0' is not an integer" sweep "$G" --vary r_v=60:70:2 -j 0
 expect_error "check: missing printed argument" "check: missing argument" check "$G"
 expect_error "integrator failure (step budget)" "$G: integrator failed at theta = " integrate "$G" --max-steps 10 --points 2 --to orbit

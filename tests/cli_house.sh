@@ -31,7 +31,7 @@ done
 expect_error "solve does not take --points" "solve: unknown option '--points'" solve cases/case1.ini --points 3
 # sweep --vary: an unknown key is answered with every key of the case-key table
 msg=$("$S" sweep cases/case1.ini --vary nope=1:2:3 2>&1 >/dev/null)
-[ "$msg" = "slewvop: --vary: unknown key 'nope' (a case-file key: epsilon, length_ratio, r_v, J01, J02, J03, alpha0, delta_alpha, delta_theta, psi, dpsi, u, du)" ] \
+[ "$msg" = "slewvop: sweep: --vary: unknown key 'nope' (a case-file key: epsilon, length_ratio, r_v, J01, J02, J03, alpha0, delta_alpha, delta_theta, psi, dpsi, u, du)" ] \
     && ok "sweep --vary unknown key lists the 13 keys of the table" "casekeys" || bad "--vary key list" "casekeys" "$msg"
 # no exit() outside main: no object of the library calls exit, _Exit, abort
 # (the CLI returns its status to main; errors travel as sv_error)

@@ -69,14 +69,14 @@ for d in "0.02004:0.4:match" "0.02005:0.5:match" "0.02006:0.6:UNEXPLAINED" "0.01
 done
 
 # --- sweep: grid values obey the case ranges, case-file number syntax
-expect_error "sweep: a grid value out of range is an error" "--vary: r_v: grid point 1 of 3 (-5): value -5 out of range (0, 10000]" \
+expect_error "sweep: a grid value out of range is an error" "sweep: --vary: r_v: grid point 1 of 3 (-5): value -5 out of range (0, 10000]" \
     sweep cases/case1.ini --vary r_v=-5:70:3
-expect_error "sweep: an angle grid beyond 2 pi is an error" "--vary: delta_theta: grid point 3 of 3 (400 deg): value" \
+expect_error "sweep: an angle grid beyond 2 pi is an error" "sweep: --vary: delta_theta: grid point 3 of 3 (400 deg): value" \
     sweep cases/case1.ini --vary delta_theta=4deg:400deg:3
-expect_error "sweep: FROM:TO too wide for a double" "--vary: u: grid point 1 of 3 is not a finite number" sweep cases/case1.ini --vary u=-1e308:1e308:3
-expect_error "sweep: hexadecimal refused as in case files" "--vary: 'r_v=0x10:70:3': '0x10': hexadecimal numbers are not accepted" \
+expect_error "sweep: FROM:TO too wide for a double" "sweep: --vary: u: grid point 1 of 3 is not a finite number" sweep cases/case1.ini --vary u=-1e308:1e308:3
+expect_error "sweep: hexadecimal refused as in case files" "sweep: --vary: 'r_v=0x10:70:3': '0x10': hexadecimal numbers are not accepted" \
     sweep cases/case1.ini --vary r_v=0x10:70:3
-expect_error "sweep: 1e400 refused as in case files" "--vary: 'r_v=60:1e400:3': '1e400' is not a finite number in range" sweep cases/case1.ini --vary r_v=60:1e400:3
+expect_error "sweep: 1e400 refused as in case files" "sweep: --vary: 'r_v=60:1e400:3': '1e400' is not a finite number in range" sweep cases/case1.ini --vary r_v=60:1e400:3
 "$S" sweep cases/case1.ini --vary r_v=6e1:7E1:2 -j 1 > "$T/s.tsv" 2>/dev/null && [ "$(grep -c $'\tok$' "$T/s.tsv")" = 2 ] \
     && ok "sweep: exponents accepted as in case files (6e1:7E1)" "case number syntax" || bad "sweep exponent" "syntax" "$(cat "$T/s.tsv")"
 expect_error "--tol: hexadecimal refused as in case files" "integrate: --tol: '0x1p-30' is not a number" integrate cases/case1.ini --tol 0x1p-30

@@ -144,3 +144,5 @@ n=$(paste "$T/rp" "$T/ra" | awk -F'\t' '$1 != "-" && $1 != $3 { k++ } END { prin
     || bad "sweep --random --constants" "issue 10 s2" "only $n rows differ"
 expect_error "check --scan: a grid above the limit is a usage error" "check: --scan: 100000000 grid points is more than 100000" \
     check $C paper/case1.printed --scan beta1=0.78:0.8:10000 --scan beta2=0.5:0.6:10000
+expect_error "sweep --vary: a grid value out of range names the command" "sweep: --vary: r_v: grid point 1 of 3 (-5)" \
+    sweep $C --vary r_v=-5:5:3
