@@ -31,14 +31,62 @@ static void add(warnings *ws, const char *code, const char *fmt, ...)
 /* The a-posteriori error estimate of the closed form over [0, end] (see
  * validity.h).  The exact equations evaluated on the closed form y_c leave
  * an acceleration residual a(theta) = y_c'' - acc(theta, y_c) (acc from
- * (12)-(15)); the error e = y_c - y then obeys, to first order and mode by
- * mode, e'' + omega^2 e = a, with e(0), e'(0) the closed form's mismatch
- * with the initial state and a jump at Delta theta where (52) takes over
- * from (51) (the velocity form).  Solved by Duhamel's integral,
- *   e(t) = e(0) cos(w t) + e'(0) sin(w t)/w + int_0^t sin(w (t - s))/w a(s) ds,
- * with the trapezoid rule on the sampling of compare (>= 20 points per
- * period of the fastest component), w = omega*_p for psi and omega*_v for
- * u.  est = max |e|; amp = half the closed form's peak-to-peak. */
+ * (12)-(15)); the error e = y_c - y then obeys, to first order,
+ * e'' + K e = a with K = Phi diag(omega_p^2, omega_v^2) Phi^-1 and Phi the
+ * modes of (43), [1 alpha_p; alpha_v 1] (the columns of (51)/(52)).  So it is
+ * solved in modal coordinates q = Phi^-1 e, r = Phi^-1 a, mode by mode:
+ *   q(t) = q(t0) cos(w tau) + q'(t0) sin(w tau)/w + int_t0^t sin(w (t - s))/w r(s) ds,
+ * tau = t - t0, and e = Phi q.  (In physical coordinates psi and u each
+ * with one frequency, the pitch-mode part alpha_v r_p of the u residual was
+ * integrated at omega_v and the vibration-mode part alpha_p r_v of the psi
+ * residual at omega_p: slow residuals of the stiff mode, which its own
+ * frequency would have held to r/omega^2, were accumulated as by the soft
+ * one.)  Two phases: during the slew the modes of (51) (s->d.lin) from the
+ * closed form's mismatch with the initial state; after it those of (52)
+ * (s->a.lin) from the error at Delta theta plus the jump where (52) takes
+ * over from (51) (the velocity form).  The trapezoid rule on a sampling of
+ * compare's density (>= 20 points per period of the fastest component) with
+ * Delta theta a sample.  est = max |e|; amp = half the closed form's
+ * peak-to-peak. */
+typedef struct {
+    const sv_linear *L;
+    double t0, q0[2], dq0[2], C[2], S[2], prev[2][2];
+} modal;
+
+static void modal_start(modal *d, const sv_linear *L, double t0, const double e[2], const double de[2])
+{
+    const double det = 1 - L->alpha_p * L->alpha_v; /* (48): nonzero, sv_linear_modes */
+    *d = (modal){.L = L, .t0 = t0};
+    d->q0[0] = (e[0] - L->alpha_p * e[1]) / det;
+    d->q0[1] = (e[1] - L->alpha_v * e[0]) / det;
+    d->dq0[0] = (de[0] - L->alpha_p * de[1]) / det;
+    d->dq0[1] = (de[1] - L->alpha_v * de[0]) / det;
+}
+
+/* add the residual a at t (first = first sample of the phase), give e, e' there */
+static void modal_step(modal *d, double t, double h, int first, const double a[2], double e[2], double de[2])
+{
+    const sv_linear *L = d->L;
+    const double det = 1 - L->alpha_p * L->alpha_v, w[2] = {L->omega_p, L->omega_v};
+    const double r[2] = {(a[0] - L->alpha_p * a[1]) / det, (a[1] - L->alpha_v * a[0]) / det};
+    double q[2], dq[2];
+    for (int k = 0; k < 2; k++) {
+        double cs = cos(w[k] * (t - d->t0)), sn = sin(w[k] * (t - d->t0)), fc = r[k] * cs, fs = r[k] * sn;
+        if (!first) {
+            d->C[k] += 0.5 * h * (d->prev[k][0] + fc);
+            d->S[k] += 0.5 * h * (d->prev[k][1] + fs);
+        }
+        d->prev[k][0] = fc;
+        d->prev[k][1] = fs;
+        q[k] = d->q0[k] * cs + d->dq0[k] * sn / w[k] + (sn * d->C[k] - cs * d->S[k]) / w[k];
+        dq[k] = -d->q0[k] * w[k] * sn + d->dq0[k] * cs + cs * d->C[k] + sn * d->S[k];
+    }
+    e[0] = q[0] + L->alpha_p * q[1];
+    e[1] = L->alpha_v * q[0] + q[1];
+    de[0] = dq[0] + L->alpha_p * dq[1];
+    de[1] = L->alpha_v * dq[0] + dq[1];
+}
+
 void sv_validity_estimate(const sv_solution *s, double end, double est[2], double amp[2])
 {
     const sv_case *c = &s->c;
@@ -47,38 +95,49 @@ void sv_validity_estimate(const sv_solution *s, double end, double est[2], doubl
     long n = sv_compare_points(s, end, 401);
     if (n > SV_RESIDUAL_MAXPOINTS)
         n = SV_RESIDUAL_MAXPOINTS;
-    const double w[2] = {s->a.lin.omega_p, s->a.lin.omega_v}, h = end / (double)(n - 1);
+    const double split = fmin(c->dtheta, end);
+    /* samples per phase, the density of n points on [0, end] */
+    const long n1 = 2 + (long)ceil((double)(n - 1) * split / end), n2 = 2 + (long)ceil((double)(n - 1) * (end - split) / end);
     double y0[4];
     sv_closed_form(s, 0, y0);
-    const double e0[2] = {y0[0] - c->psi_init, y0[2] - c->u_init}, de0[2] = {y0[1] - c->dpsi_init, y0[3] - c->du_init};
-    /* the jump at Delta theta, and the cumulative integrals of a cos(w s), a sin(w s) */
-    double yb[4], ya[4];
-    sv_closed_form(s, c->dtheta, yb);
-    sv_closed_form(s, nextafter(c->dtheta, HUGE_VAL), ya);
-    double C[2] = {0, 0}, S[2] = {0, 0}, prev[2][2] = {{0, 0}, {0, 0}}, lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+    double e[2] = {y0[0] - c->psi_init, y0[2] - c->u_init}, de[2] = {y0[1] - c->dpsi_init, y0[3] - c->du_init};
+    double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
     est[0] = est[1] = 0;
-    for (long j = 0; j < n; j++) {
-        double th = h * (double)j, y[4], acc[2], ex[2] = {0, 0};
-        sv_closed_form(s, th, y);
-        sv_closed_form_acc(s, th, acc);
-        int fail = th < c->dtheta ? sv_eom_slew(&m, th, y, ex) : sv_eom_after(&m, y, ex);
-        for (int k = 0; k < 2; k++) {
-            double r = fail ? HUGE_VAL : acc[k] - ex[k], cs = cos(w[k] * th), sn = sin(w[k] * th);
-            double fc = r * cs, fs = r * sn;
-            if (j > 0) {
-                C[k] += 0.5 * h * (prev[k][0] + fc);
-                S[k] += 0.5 * h * (prev[k][1] + fs);
+    modal d;
+    modal_start(&d, &s->d.lin, 0, e, de);
+    for (int phase = 0; phase < 2; phase++) {
+        const double t0 = phase ? split : 0, t1 = phase ? end : split;
+        const long np = phase ? n2 : n1;
+        const double h = (t1 - t0) / (double)(np - 1);
+        if (phase) {
+            if (!(end > split))
+                break;
+            /* the jump where (52) takes over from (51) */
+            double yb[4], ya[4];
+            sv_closed_form(s, split, yb);
+            sv_closed_form(s, nextafter(split, HUGE_VAL), ya);
+            for (int k = 0; k < 2; k++) {
+                e[k] += ya[2 * k] - yb[2 * k];
+                de[k] += ya[2 * k + 1] - yb[2 * k + 1];
             }
-            prev[k][0] = fc;
-            prev[k][1] = fs;
-            double e = e0[k] * cs + de0[k] * sn / w[k] + (sn * C[k] - cs * S[k]) / w[k];
-            if (th > c->dtheta) {
-                double dt = th - c->dtheta;
-                e += (ya[2 * k] - yb[2 * k]) * cos(w[k] * dt) + (ya[2 * k + 1] - yb[2 * k + 1]) * sin(w[k] * dt) / w[k];
+            modal_start(&d, &s->a.lin, split, e, de);
+        }
+        for (long j = 0; j < np; j++) {
+            double th = j == np - 1 ? t1 : t0 + h * (double)j, y[4], acc[2], ex[2] = {0, 0};
+            if (phase && j == 0)
+                th = nextafter(split, HUGE_VAL); /* the after-slew side of Delta theta */
+            sv_closed_form(s, th, y);
+            sv_closed_form_acc(s, th, acc);
+            int fail = phase ? sv_eom_after(&m, y, ex) : sv_eom_slew(&m, th, y, ex);
+            double a[2];
+            for (int k = 0; k < 2; k++)
+                a[k] = fail ? HUGE_VAL : acc[k] - ex[k];
+            modal_step(&d, th, h, j == 0, a, e, de);
+            for (int k = 0; k < 2; k++) {
+                est[k] = fmax(est[k], gsl_finite(e[k]) ? fabs(e[k]) : HUGE_VAL);
+                lo[k] = fmin(lo[k], y[2 * k]);
+                hi[k] = fmax(hi[k], y[2 * k]);
             }
-            est[k] = fmax(est[k], gsl_finite(e) ? fabs(e) : HUGE_VAL);
-            lo[k] = fmin(lo[k], y[2 * k]);
-            hi[k] = fmax(hi[k], y[2 * k]);
         }
     }
     for (int k = 0; k < 2; k++)

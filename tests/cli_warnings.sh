@@ -10,7 +10,7 @@ PY=$(command -v python3 || echo /usr/bin/python3)
 N=200
 "$S" sweep cases/case1.ini --random $N --seed 7 -j 2 > "$T/r.tsv" 2>/dev/null
 sum=$(tail -1 "$T/r.tsv")
-"$PY" - "$T/r.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7: $sum" "issue 9: catch >= 99 %, false flags <= 40 %" || bad "measured warning rule" "issue 9" "$sum"
+"$PY" - "$T/r.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7: $sum" "issue 9: catch >= 99 %, false flags <= 30 %" || bad "measured warning rule" "issue 9" "$sum"
 import re, sys
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if not l.startswith("#")]
 ok = [r for r in rows if r[-1] == "ok"]
@@ -20,7 +20,7 @@ m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good,
 assert m and int(m.group(1)) == len(bad) and int(m.group(2)) == caught and int(m.group(4)) == len(good) and int(m.group(5)) == flagged, "summary != rows"
 assert len(bad) >= 50 and len(good) >= 30, (len(bad), len(good))
 assert caught >= 0.99 * len(bad), (caught, len(bad))
-assert flagged <= 0.40 * len(good), (flagged, len(good))
+assert flagged <= 0.30 * len(good), (flagged, len(good))
 PYEOF
 # the tool's verdicts, row by row, against compare and solve run on a case file
 # written from the row (angles in rad, 17 digits)
@@ -65,3 +65,21 @@ done
 "$S" sweep cases/case1.ini --random 20 --seed 3 -j 1 > "$T/j1" 2>/dev/null
 "$S" sweep cases/case1.ini --random 20 --seed 3 -j 2 > "$T/j2" 2>/dev/null
 cmp -s "$T/j1" "$T/j2" && [ "$(grep -vc '^#' "$T/j1")" = 20 ] && ok "sweep --random: the same bytes with -j 1 and -j 2" "brief: determinism" || bad "sweep --random determinism" "brief" "differ"
+# the residual estimate in modal coordinates (the modes of (43)): Case 6, whose
+# u is good (error 0.006 of its response by compare), gets no residual-u
+# warning (the per-coordinate estimate said 1.37 of the response); a spacecraft
+# of the seed-7 sample whose u is bad (0.75 of its response, no amplitude rule
+# fires) still does
+printf '%s\n' '[case]' 'title = bad u' '[spacecraft]' 'epsilon = 0.03957879863' 'length_ratio = 58.5256113' \
+    'r_v = 5.936201679' 'J01 = 0.1604875397' 'J02 = 56.02108072' 'J03 = 29.6580963' '[slew]' 'alpha0 = 1.8202 rad' \
+    'delta_alpha = 0.0441 rad' 'delta_theta = 0.3233 rad' '[initial]' 'psi = 0 rad' 'dpsi = 0' 'u = 0' 'du = 0' > "$T/badu.ini"
+# (compare to delta_theta + pi/6, the span of the estimate and of sweep --random)
+for spec in "cases/case6.ini 0 0.69813170079773179" "$T/badu.ini 1 0.84689877559829882"; do
+    set -- $spec
+    end=$3
+    "$S" compare "$1" --to "$end" --format json > "$T/c.json" 2>/dev/null
+    ubad=$("$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); print(int(d["u"]["max"] > 0.2 * d["u"]["amplitude"]))' "$T/c.json" 2>/dev/null)
+    uwarn=$("$S" solve "$1" 2>&1 >/dev/null | grep -c 'estimate an error up to [^ ]* in u ')
+    [ "$ubad" = "$2" ] && [ "$uwarn" = "$2" ] && ok "$(basename "$1"): u bad $ubad by compare, residual-u warned $uwarn" "issue 9: modal residual estimate" \
+        || bad "residual-u on $(basename "$1")" "issue 9: u bad $2 and warned $2" "u bad '$ubad', warned '$uwarn'"
+done
