@@ -67,19 +67,19 @@ done
 cmp -s "$T/j1" "$T/j2" && [ "$(grep -vc '^#' "$T/j1")" = 20 ] && ok "sweep --random: the same bytes with -j 1 and -j 2" "brief: determinism" || bad "sweep --random determinism" "brief" "differ"
 # the residual estimate in modal coordinates (the modes of (43)): Case 6, whose
 # u is good (error 0.006 of its response by compare), gets no residual-u
-# warning (the per-coordinate estimate said 1.37 of the response); a spacecraft
-# of the seed-7 sample whose u is bad (0.75 of its response, no amplitude rule
-# fires) still does
+# warning, and Case 7, whose psi is good, no residual-psi warning (the former
+# per-coordinate estimate put its pitch error at 0.32 of the response); a
+# spacecraft of the seed-7 sample whose u is bad (0.75 of its response, no
+# amplitude rule fires) still gets residual-u
 printf '%s\n' '[case]' 'title = bad u' '[spacecraft]' 'epsilon = 0.03957879863' 'length_ratio = 58.5256113' \
     'r_v = 5.936201679' 'J01 = 0.1604875397' 'J02 = 56.02108072' 'J03 = 29.6580963' '[slew]' 'alpha0 = 1.8202 rad' \
     'delta_alpha = 0.0441 rad' 'delta_theta = 0.3233 rad' '[initial]' 'psi = 0 rad' 'dpsi = 0' 'u = 0' 'du = 0' > "$T/badu.ini"
 # (compare to delta_theta + pi/6, the span of the estimate and of sweep --random)
-for spec in "cases/case6.ini 0 0.69813170079773179" "$T/badu.ini 1 0.84689877559829882"; do
+for spec in "cases/case6.ini u 0 0.69813170079773179" "cases/case7.ini psi 0 0.69813170079773179" "$T/badu.ini u 1 0.84689877559829882"; do
     set -- $spec
-    end=$3
-    "$S" compare "$1" --to "$end" --format json > "$T/c.json" 2>/dev/null
-    ubad=$("$PY" -c 'import json,sys; d=json.load(open(sys.argv[1])); print(int(d["u"]["max"] > 0.2 * d["u"]["amplitude"]))' "$T/c.json" 2>/dev/null)
-    uwarn=$("$S" solve "$1" 2>&1 >/dev/null | grep -c 'estimate an error up to [^ ]* in u ')
-    [ "$ubad" = "$2" ] && [ "$uwarn" = "$2" ] && ok "$(basename "$1"): u bad $ubad by compare, residual-u warned $uwarn" "issue 9: modal residual estimate" \
-        || bad "residual-u on $(basename "$1")" "issue 9: u bad $2 and warned $2" "u bad '$ubad', warned '$uwarn'"
+    "$S" compare "$1" --to "$4" --format json > "$T/c.json" 2>/dev/null
+    isbad=$("$PY" -c 'import json,sys; d=json.load(open(sys.argv[1]))[sys.argv[2]]; print(int(d["max"] > 0.2 * d["amplitude"]))' "$T/c.json" "$2" 2>/dev/null)
+    warned=$("$S" solve "$1" 2>&1 >/dev/null | grep -c "estimate an error up to [^ ]* in $2 ")
+    [ "$isbad" = "$3" ] && [ "$warned" = "$3" ] && ok "$(basename "$1"): $2 bad $isbad by compare, residual-$2 warned $warned" "issue 9: modal residual estimate" \
+        || bad "residual-$2 on $(basename "$1")" "issue 9: $2 bad $3 and warned $3" "bad '$isbad', warned '$warned'"
 done
