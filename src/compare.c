@@ -75,6 +75,7 @@ int sv_compare(const sv_solution *s, const sv_integ_opts *o, double end, size_t 
     stats(s, t, num, lin, n, 2, &out->lin_u);
     out->n = n;
     out->model = o->model;
+    out->form = s->opts.form;
     if (keep) {
         out->theta = t; out->num = num; out->ana = ana; out->lin = lin;
     } else {

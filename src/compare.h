@@ -42,6 +42,7 @@ typedef struct {
        the state error of the hand-over at Dtheta, closed form minus numerics */
     int has_handover, handover_exact;
     sv_eom_kind model;           /* the numerics' equations (o->model) */
+    sv_form form;                /* the closed form's (s->opts.form) */
     double handover[4];          /* psi, psi', u, u' */
 } sv_comparison;
 

@@ -217,6 +217,8 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
         sv_buf_printf(b, ",\n  \"model\": \"%s\"", sv_eom_kind_name(s->opts.model));
     if (s->k.set != SV_CONSTS_PRINTED) /* the default output stays as it was */
         sv_buf_printf(b, ",\n  \"constants\": \"%s\"", sv_consts_set_name(s->k.set));
+    if (s->opts.form == SV_FORM_IMPROVED) /* the default output stays as it was */
+        sv_buf_puts(b, ",\n  \"form\": \"improved\"");
     sv_buf_printf(b, ",\n  \"radians\": \"%s\",\n  \"inputs\": {", mode == SV_RAD_PAPER ? "paper" : "exact");
     for (int i = 0; i < SV_NCASEKEYS; i++)
         jnum(b, sv_case_keys[i].name, sv_case_key_get(c, &sv_case_keys[i]), 1);

@@ -104,6 +104,8 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
             sv_buf_printf(b, "\"model\": \"%s\", ", sv_eom_kind_name(cmp->model));
         if (consts != SV_CONSTS_PRINTED) /* the default output stays as it was */
             sv_buf_printf(b, "\"constants\": \"%s\", ", sv_consts_set_name(consts));
+        if (cmp->form == SV_FORM_IMPROVED) /* the default output stays as it was */
+            sv_buf_puts(b, "\"form\": \"improved\", ");
         jstats(b, "psi", &cmp->psi, 1);
         jstats(b, "u", &cmp->u, 1);
         sv_buf_puts(b, "\"linear\": {");
@@ -121,8 +123,19 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
             sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", cmp->theta[j], cmp->num[j][0],
                           cmp->ana[j][0], cmp->lin[j][0], cmp->num[j][2], cmp->ana[j][2], cmp->lin[j][2]);
     } else {
-        sv_buf_printf(b, "%s: closed form against the numerical solution, %ld points to theta = %.6g\n", name,
-                      points, end);
+        /* a reading other than the default is named (the default line stays as it was) */
+        char reading[160] = "";
+        size_t l = 0;
+        if (cmp->model != SV_EOM_PAPER)
+            l += (size_t)snprintf(reading + l, sizeof reading - l, ", model %s", sv_eom_kind_name(cmp->model));
+        if (cmp->form == SV_FORM_IMPROVED)
+            l += (size_t)snprintf(reading + l, sizeof reading - l, ", form improved");
+        if (consts != SV_CONSTS_PRINTED)
+            l += (size_t)snprintf(reading + l, sizeof reading - l, ", constants %s", sv_consts_set_name(consts));
+        if (cmp->has_handover && cmp->handover_exact)
+            snprintf(reading + l, sizeof reading - l, ", hand-over exact");
+        sv_buf_printf(b, "%s: closed form against the numerical solution, %ld points to theta = %.6g%s\n", name,
+                      points, end, reading);
         sv_buf_printf(b, "%-12s %11s %11s %11s %11s %11s %9s\n", "", "max", "rms", "max_during", "max_after",
                       "amplitude", "relative");
         tstats(b, "psi (51-52)", &cmp->psi);

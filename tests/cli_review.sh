@@ -146,3 +146,22 @@ expect_error "check --scan: a grid above the limit is a usage error" "check: --s
     check $C paper/case1.printed --scan beta1=0.78:0.8:10000 --scan beta2=0.5:0.6:10000
 expect_error "sweep --vary: a grid value out of range names the command" "sweep: --vary: r_v: grid point 1 of 3 (-5)" \
     sweep $C --vary r_v=-5:5:3
+# 12. the reading is named: "form" in the JSON of solve and compare (a JSON of
+#     --form improved could not be told from the paper's), and compare's text
+#     header names model, form, constants and an exact hand-over
+/usr/bin/python3 - "$S" <<'PY' && ok "solve/compare --form improved JSON: \"form\": \"improved\"; none by default" "issue 12 s3" || bad "JSON form key" "issue 12 s3" "see above"
+import json, subprocess, sys
+S = sys.argv[1]
+def j(*a):
+    return json.loads(subprocess.run([S, *a], capture_output=True, text=True).stdout)
+ok = (j("solve", "cases/case1.ini", "--format", "json", "--form", "improved").get("form") == "improved"
+      and j("compare", "cases/case1.ini", "--format", "json", "--form", "improved", "--points", "401").get("form") == "improved"
+      and "form" not in j("solve", "cases/case1.ini", "--format", "json")
+      and "form" not in j("compare", "cases/case1.ini", "--format", "json", "--points", "401"))
+sys.exit(0 if ok else 1)
+PY
+h=$("$S" compare $C --points 401 --model derived --constants printed --handover exact 2>/dev/null | head -1)
+case "$h" in *"points to theta = 0.523599, model derived, hand-over exact") ok "compare text header names the model and the hand-over" "compare";;
+    *) bad "compare text header" "compare" "$h";; esac
+h=$("$S" compare $C --points 401 2>/dev/null | head -1)
+case "$h" in *"points to theta = 0.523599") ok "compare default header unchanged" "byte for byte";; *) bad "compare default header" "byte for byte" "$h";; esac
