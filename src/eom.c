@@ -128,7 +128,7 @@ double sv_eom_jacobi(const sv_model *m, const double y[4])
     return 0.5 * I * dpsi * dpsi + C12 * du * dpsi + 0.5 * m22 * du * du - 0.5 * I + V;
 }
 
-#include <gsl/gsl_multiroots.h>
+#include "roots.h"
 #include <gsl/gsl_vector.h>
 
 static int static_f(const gsl_vector *x, void *params, gsl_vector *f)
@@ -146,27 +146,13 @@ int sv_eom_equilibrium(const sv_model *m, double psi_guess, double u_guess,
                        double *psi, double *u, sv_error *err)
 {
     gsl_multiroot_function F = {static_f, 2, (void *)m};
-    gsl_vector *x = gsl_vector_alloc(2);
-    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, 2);
-    if (!x || !s) {
-        gsl_vector_free(x);
-        gsl_multiroot_fsolver_free(s);
+    double x[2] = {psi_guess, u_guess};
+    int st = sv_hybrids_root(&F, x, 1e-14);
+    if (st < 0)
         return sv_fail(err, NULL, 0, NULL, "out of memory");
-    }
-    gsl_vector_set(x, 0, psi_guess);
-    gsl_vector_set(x, 1, u_guess);
-    gsl_multiroot_fsolver_set(s, &F, x);
-    int status = GSL_CONTINUE;
-    for (int it = 0; it < 200 && status == GSL_CONTINUE; it++) {
-        if (gsl_multiroot_fsolver_iterate(s))
-            break;
-        status = gsl_multiroot_test_residual(s->f, 1e-14);
-    }
-    *psi = gsl_vector_get(s->x, 0);
-    *u = gsl_vector_get(s->x, 1);
-    gsl_multiroot_fsolver_free(s);
-    gsl_vector_free(x);
-    if (status != GSL_SUCCESS)
+    *psi = x[0];
+    *u = x[1];
+    if (st)
         return sv_fail(err, NULL, 0, NULL, "no static equilibrium of (14)-(15) found near psi = %.6g", psi_guess);
     return 0;
 }

@@ -6,7 +6,7 @@
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_multiroots.h>
+#include "roots.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,27 +41,12 @@ static int after_frequencies(const sv_stated *s, double a, double psi_guess, dou
     const int d = s->n + 1;
     eq_ctx q = {s, a};
     gsl_multiroot_function F = {eq_f, (size_t)d, &q};
-    gsl_vector *x = gsl_vector_calloc((size_t)d);
-    gsl_multiroot_fsolver *so = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids, (size_t)d);
-    if (!x || !so) {
-        gsl_vector_free(x);
-        gsl_multiroot_fsolver_free(so);
-        return sv_fail(err, NULL, 0, NULL, "out of memory");
-    }
-    gsl_vector_set(x, 0, psi_guess);
-    gsl_multiroot_fsolver_set(so, &F, x);
-    int st = GSL_CONTINUE;
-    for (int it = 0; it < 200 && st == GSL_CONTINUE; it++) {
-        if (gsl_multiroot_fsolver_iterate(so))
-            break;
-        st = gsl_multiroot_test_residual(so->f, 1e-13);
-    }
     double xe[SV_MODES_MAX + 1] = {0};
-    for (int i = 0; i < d; i++)
-        xe[i] = gsl_vector_get(so->x, (size_t)i);
-    gsl_multiroot_fsolver_free(so);
-    gsl_vector_free(x);
-    if (st != GSL_SUCCESS)
+    xe[0] = psi_guess;
+    int st = sv_hybrids_root(&F, xe, 1e-13);
+    if (st < 0)
+        return sv_fail(err, NULL, 0, NULL, "out of memory");
+    if (st)
         return sv_fail(err, NULL, 0, NULL, "no static equilibrium of the full model after the slew near psi = %.6g", psi_guess);
     /* K by central differences, M at the equilibrium; A = M^-1 K */
     double K[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], M[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], R[SV_MODES_MAX + 1];
