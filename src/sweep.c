@@ -165,6 +165,31 @@ static void judge(const sv_solution *s, sv_eom_kind eqs, const sv_comparison *cm
         strcpy(r->codes, "-");
 }
 
+/* --random: is the verdict of a comparison clear by the factor
+   SV_RANDOM_MARGIN (sweep.h)?  The same tests as sv_closed_form_bad, with
+   the threshold raised and lowered. */
+static int verdict_clear(const sv_comparison *cmp)
+{
+    const double hi = SV_BAD_FRACTION * SV_RANDOM_MARGIN, lo = SV_BAD_FRACTION / SV_RANDOM_MARGIN;
+    if (cmp->psi.max > hi * cmp->psi.amplitude || cmp->u.max > hi * cmp->u.amplitude)
+        return 1;
+    return !(cmp->psi.max > lo * cmp->psi.amplitude) && !(cmp->u.max > lo * cmp->u.amplitude);
+}
+
+/* the comparison of one point; a random spacecraft that needs more than
+   SV_RANDOM_FIRST_POINTS samples is first compared on that many (sweep.h);
+   an unclear verdict or a failure there: on the full count */
+static int compare_point(const sweep_ctx *x, const sv_solution *s, const sv_integ_opts *io, double end,
+                         point_result *r, sv_comparison *cmp, sv_error *e)
+{
+    const long n = points_for(x, s, end, r);
+    const int keep = x->random ? SV_COMPARE_NO_LINEAR : 0;
+    if (x->random && !x->points && n > SV_RANDOM_FIRST_POINTS &&
+        sv_compare(s, io, end, SV_RANDOM_FIRST_POINTS, keep, cmp, e) == 0 && verdict_clear(cmp))
+        return 0;
+    return sv_compare(s, io, end, (size_t)n, keep, cmp, e);
+}
+
 static void one_point(const sweep_ctx *x, long idx, point_result *r)
 {
     sv_case c;
@@ -195,8 +220,7 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         for (char *p = q; *p; p++)
             if (*p == ' ') *p = '_';
         snprintf(r->status, sizeof r->status, "degenerate:%s", q);
-    } else if (sv_compare(s, &io, end, (size_t)points_for(x, s, end, r), x->random ? SV_COMPARE_NO_LINEAR : 0, &cmp,
-                          &e)) {
+    } else if (compare_point(x, s, &io, end, r, &cmp, &e)) {
         strcpy(r->status, "integrator-failed");
     } else {
         r->psi_max = cmp.psi.max;

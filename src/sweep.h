@@ -56,11 +56,28 @@ typedef struct {
  * warnings (sv_validity_check); one row per spacecraft (its case values, the
  * relative errors, bad, the warning codes, the status) and a last line
  * "# summary: ..." with the share of bad closed forms warned about (catch)
- * and of good ones warned about (false flags). */
+ * and of good ones warned about (false flags).
+ * The samples of a random spacecraft: 20 per period of the closed form's
+ * fastest component (sv_compare_points), at least SV_SWEEP_POINTS, at most
+ * SV_RANDOM_MAX_POINTS.  Where that is above SV_RANDOM_FIRST_POINTS (closed
+ * forms with a frequency of thousands per radian: a stiff beam, or a
+ * divergent frequency correction of (52)) the comparison is first made on
+ * SV_RANDOM_FIRST_POINTS samples; its verdict stands when it is clear by
+ * the factor SV_RANDOM_MARGIN (an error above SV_RANDOM_MARGIN x
+ * SV_BAD_FRACTION of its response: bad; both below SV_BAD_FRACTION /
+ * SV_RANDOM_MARGIN: good), and the row then holds those errors; otherwise
+ * the comparison is made again on the full count (tests/test_sweep.c).
+ * (Issue 20: the fewer samples cut the report's seven sweeps from 88 s to
+ * 56 s of CPU.  Against the full count, on 11 sweeps of 400 -- seeds 1-3 of
+ * the paper model and of the corrected form, seeds 1-2 of derived and full
+ * -- 38-53 rows of 400 change their errors, by at most 2.0 %, and no verdict,
+ * warning or status changes.) */
 int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts *o, sv_buf *out, long *coarse,
              sv_error *err);
 
 #define SV_RANDOM_MAX_STEPS 2000000
 #define SV_RANDOM_MAX_POINTS 200000
+#define SV_RANDOM_FIRST_POINTS 20000
+#define SV_RANDOM_MARGIN 1.5
 
 #endif
