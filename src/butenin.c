@@ -175,17 +175,17 @@ typedef struct {
  * Butenin's velocity form (A' and gamma' frozen: the derivatives of the
  * free modes with the linear omega_p, omega_v of L); else the full
  * derivatives. */
-static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
+static void form_eval_sc(const closed_form *F, double th, int velocity, const double sn[2], const double cs[2], lin_state *x)
 {
     const sv_linear *L = F->L;
     double P[2], dP[2], ddP[2];
     for (int k = 0; k < 2; k++) {
         const mode_term *m = &F->m[k];
-        double A = m->dA * th + m->A, tau = m->w * th + m->g, sn = sin(tau), cs = cos(tau);
+        double A = m->dA * th + m->A;
         double w = velocity ? (k ? L->omega_v : L->omega_p) : m->w;
-        P[k] = A * sn;
-        dP[k] = velocity ? A * w * cs : m->dA * sn + A * w * cs;
-        ddP[k] = velocity ? -(A * w * w * sn) : 2 * m->dA * w * cs - A * w * w * sn;
+        P[k] = A * sn[k];
+        dP[k] = velocity ? A * w * cs[k] : m->dA * sn[k] + A * w * cs[k];
+        ddP[k] = velocity ? -(A * w * w * sn[k]) : 2 * m->dA * w * cs[k] - A * w * w * sn[k];
     }
     x->p = F->c_psi + P[0] + L->alpha_p * P[1];
     x->dp = dP[0] + L->alpha_p * dP[1];
@@ -201,6 +201,23 @@ static void form_eval(const closed_form *F, double th, int velocity, lin_state *
         x->p += f->A1 * sn;  x->dp += f->A1 * w * cs;  x->ddp -= f->A1 * w * w * sn;
         x->u += f->A2 * sn;  x->du += f->A2 * w * cs;  x->ddu -= f->A2 * w * w * sn;
     }
+}
+
+/* the phase of free mode k at theta */
+static double form_phase(const closed_form *F, int k, double th)
+{
+    return F->m[k].w * th + F->m[k].g;
+}
+
+static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
+{
+    double sn[2], cs[2];
+    for (int k = 0; k < 2; k++) {
+        const double tau = form_phase(F, k, th);
+        sn[k] = sin(tau);
+        cs[k] = cos(tau);
+    }
+    form_eval_sc(F, th, velocity, sn, cs, x);
 }
 
 /* During the slew: (51) (corrected = 1) or (40) (corrected = 0), psi~ (c_psi
@@ -382,27 +399,49 @@ void sv_rates(const sv_linear *L, const double F[4], const double G[4], double A
 
 /* ---------- after the slew: phase averages of f*, g* (38)-(39) ---------- */
 
-static void fg_after(const sv_solution *s, const sv_after *A, double t1, double t2, double *f, double *g)
+/* f*, g* (38)-(39) on (52): what does not depend on the free phases,
+   computed once per phase average (the same expressions as per node) */
+typedef struct {
+    closed_form F;            /* (52) at theta = 0, the phases set per node */
+    double V3, U3, W2x, kfs;  /* 3V, 3U, 2W, k el b1 sin(alpha_f) of (38) */
+    double S23, W22, kbs;     /* 3 S2, 2 W2, kb sin(alpha_f) of (39) */
+} fg_after_ctx;
+
+static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx *C)
 {
     const sv_case *c = &s->c;
     const sv_consts *K = &s->k;
     const sv_linear *L = &A->lin;
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
     const double dJ = c->J02 - c->J01, kb = b1 / (1 + e), af = sv_alpha_f(c), ps = L->psi0;
-    /* psi~ = psi - psi0*, u of (52) at the free phases t1, t2 */
-    closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, t1}, {A->A_v, 0.0, L->omega_v, t2}}, NULL};
-    lin_state x;
-    form_eval(&F, 0.0, 1, &x);
+    /* psi~ = psi - psi0*, u of (52); the free phases t1, t2 (m[].g) per node */
+    closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, 0.0}, {A->A_v, 0.0, L->omega_v, 0.0}}, NULL};
+    C->F = F;
     double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
     double V = k * el * b1 * s1 + e * el * el * e4 * sA;
     double U = k * el * b1 * c1 + e * el * el * e4 * cA;
     double W = (dJ + k) * cos(2 * ps) + k * el * c1 + e * el * el * e3 * cA;
-    /* (38) */
-    *f = 3 * V * x.p * x.u + 3 * U * x.p * x.p * x.u + 2 * W * x.p * x.p * x.p
-       + k * el * b1 * sin(af) * (x.du + x.dp * x.du + x.ddp * x.u);
-    /* (39) */
+    C->V3 = 3 * V;
+    C->U3 = 3 * U;
+    C->W2x = 2 * W;
+    C->kfs = k * el * b1 * sin(af);
     double S2 = kb * s1 + el * e4 * sA, W2 = kb * c1 + el * e4 * cA;
-    *g = 3 * S2 * x.p * x.p + 2 * W2 * x.p * x.p * x.p - kb * sin(af) * (2 * x.dp + x.dp * x.dp);
+    C->S23 = 3 * S2;
+    C->W22 = 2 * W2;
+    C->kbs = kb * sin(af);
+}
+
+/* f*, g* at the free phases whose sin, cos are sn, cs (form_phase of C->F
+   with m[].g = t1, t2 at theta = 0) */
+static void fg_after(const fg_after_ctx *C, const double sn[2], const double cs[2], double *f, double *g)
+{
+    lin_state x;
+    form_eval_sc(&C->F, 0.0, 1, sn, cs, &x);
+    /* (38) */
+    *f = C->V3 * x.p * x.u + C->U3 * x.p * x.p * x.u + C->W2x * x.p * x.p * x.p
+       + C->kfs * (x.du + x.dp * x.du + x.ddp * x.u);
+    /* (39) */
+    *g = C->S23 * x.p * x.p + C->W22 * x.p * x.p * x.p - C->kbs * (2 * x.dp + x.dp * x.dp);
 }
 
 /* Averages over both free phases tau1, tau2 in [0, 2pi)^2 (the long-time
@@ -422,11 +461,28 @@ static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
     for (int i = 0; i < NG; i++)
         gsl_integration_glfixed_point(0, 2 * M_PI, (size_t)i, &x[i], &w[i], tab);
     gsl_integration_glfixed_table_free(tab);
+    /* sin, cos of each node, and of each free mode's phase there (at theta
+       = 0 it is the node itself; computed as form_eval does) */
+    fg_after_ctx C;
+    fg_after_init(s, A, &C);
+    double sx[NG], cx[NG], sp[2][NG], cp[2][NG];
+    for (int i = 0; i < NG; i++) {
+        sx[i] = sin(x[i]);
+        cx[i] = cos(x[i]);
+        for (int k = 0; k < 2; k++) {
+            closed_form F = C.F;
+            F.m[k].g = x[i];
+            const double tau = form_phase(&F, k, 0.0);
+            sp[k][i] = tau == x[i] && x[i] != 0 ? sx[i] : sin(tau);
+            cp[k][i] = tau == x[i] && x[i] != 0 ? cx[i] : cos(tau);
+        }
+    }
     for (int j = 0; j < NG; j++) {
-        double s2 = sin(x[j]), c2 = cos(x[j]);
+        double s2 = sx[j], c2 = cx[j];
         for (int i = 0; i < NG; i++) {
-            double f, g, s1 = sin(x[i]), c1 = cos(x[i]), ww = w[i] * w[j];
-            fg_after(s, A, x[i], x[j], &f, &g);
+            double f, g, s1 = sx[i], c1 = cx[i], ww = w[i] * w[j];
+            const double sn[2] = {sp[0][i], sp[1][j]}, cs[2] = {cp[0][i], cp[1][j]};
+            fg_after(&C, sn, cs, &f, &g);
             double m[4] = {s1, c1, s2, c2};
             for (int k = 0; k < 4; k++) {
                 sum[k] += ww * f * m[k];

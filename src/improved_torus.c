@@ -12,16 +12,27 @@ static int wave(int k)
     return k < N / 2 ? k : k - N;
 }
 
-/* twiddles E[k][j] = exp(i 2 pi wave(k) j / N) */
-static void twiddles(double complex E[N][N])
+/* twiddles E[k][j] = exp(i 2 pi wave(k) j / N), and their real and
+   imaginary parts apart, also transposed (the fast sums below) */
+typedef struct {
+    double complex E[N][N];
+    double re[N][N], im[N][N];   /* [k][j] */
+    double ret[N][N], imt[N][N]; /* [j][k] */
+} twiddle_table;
+
+static void twiddles(twiddle_table *T)
 {
     for (int k = 0; k < N; k++)
-        for (int j = 0; j < N; j++)
-            E[k][j] = k == N / 2 ? 0 : cexp(I * 2 * M_PI * (double)(wave(k) * j) / N);
+        for (int j = 0; j < N; j++) {
+            T->E[k][j] = k == N / 2 ? 0 : cexp(I * 2 * M_PI * (double)(wave(k) * j) / N);
+            T->ret[j][k] = T->re[k][j] = creal(T->E[k][j]);
+            T->imt[j][k] = T->im[k][j] = cimag(T->E[k][j]);
+        }
 }
 
-/* x[j1][j2] = sum_k X[k1][k2] E[k1][j1] E[k2][j2] (real part: X is conjugate symmetric) */
-static void inverse(const double complex X[N][N], const double complex E[N][N], double x[N][N])
+/* The reference sums (complex arithmetic as written first); the fast sums
+   below fall back on them wherever they do not give a finite result. */
+static void inverse_ref(const double complex X[N][N], const double complex E[N][N], double x[N][N])
 {
     double complex t[N][N]; /* t[k1][j2] */
     for (int k1 = 0; k1 < N; k1++)
@@ -40,8 +51,7 @@ static void inverse(const double complex X[N][N], const double complex E[N][N], 
         }
 }
 
-/* X[k1][k2] = N^-2 sum_j x[j1][j2] conj(E[k1][j1] E[k2][j2]) */
-static void forward(const double x[N][N], const double complex E[N][N], double complex X[N][N])
+static void forward_ref(const double x[N][N], const double complex E[N][N], double complex X[N][N])
 {
     double complex t[N][N]; /* t[j1][k2] */
     for (int j1 = 0; j1 < N; j1++)
@@ -58,6 +68,112 @@ static void forward(const double x[N][N], const double complex E[N][N], double c
                 s += t[j1][k2] * conj(E[k1][j1]);
             X[k1][k2] = s / (N * N);
         }
+}
+
+/* x[j1][j2] = sum_k X[k1][k2] E[k1][j1] E[k2][j2] (real part: X is conjugate
+   symmetric).  Each sum is inverse_ref's: the same terms in the same order
+   (the loops interchanged, so that the independent sums run side by side),
+   the same floating-point operations, less those whose result is known: a
+   complex product (a + ib)(c + id) is (ac - bd) + i(ad + bc) (C11 Annex G:
+   the library call for a product whose two parts came out NaN is the only
+   other case, and a NaN or infinity anywhere leaves the result here not
+   finite), the imaginary part of the second sum is not formed (it is
+   discarded), and the terms of the Nyquist index N/2 are left out: its
+   twiddles are exact zeros, so with finite X (and X's row N/2 zero, as it
+   is: never set) they add +-0 to sums that start at +0 and can never become
+   -0 (round to nearest: x + (-x) = +0).  Where X is not finite, its row N/2
+   is not zero or the result is not finite, inverse_ref computes it: the
+   bytes are always inverse_ref's. */
+static void inverse(const double complex X[N][N], const twiddle_table *T, double x[N][N])
+{
+    double tr[N][N], ti[N][N]; /* t[k1][j2] */
+    int ok = 1;
+    for (int k1 = 0; k1 < N; k1++)
+        for (int k2 = 0; k2 < N; k2++) {
+            const double a = creal(X[k1][k2]), b = cimag(X[k1][k2]);
+            ok &= isfinite(a) && isfinite(b) && (k1 != N / 2 || (a == 0 && b == 0));
+        }
+    if (!ok) {
+        inverse_ref(X, T->E, x);
+        return;
+    }
+    for (int k1 = 0; k1 < N; k1++) {
+        if (k1 == N / 2)
+            continue;
+        double *sr = tr[k1], *si = ti[k1];
+        for (int j2 = 0; j2 < N; j2++)
+            sr[j2] = si[j2] = 0;
+        for (int k2 = 0; k2 < N; k2++) {
+            if (k2 == N / 2)
+                continue;
+            const double a = creal(X[k1][k2]), b = cimag(X[k1][k2]), *c = T->re[k2], *d = T->im[k2];
+            for (int j2 = 0; j2 < N; j2++) {
+                sr[j2] += a * c[j2] - b * d[j2];
+                si[j2] += a * d[j2] + b * c[j2];
+            }
+        }
+    }
+    for (int j1 = 0; j1 < N; j1++) {
+        double *s = x[j1];
+        for (int j2 = 0; j2 < N; j2++)
+            s[j2] = 0;
+        for (int k1 = 0; k1 < N; k1++) {
+            if (k1 == N / 2)
+                continue;
+            const double c = T->re[k1][j1], d = T->im[k1][j1], *a = tr[k1], *b = ti[k1];
+            for (int j2 = 0; j2 < N; j2++)
+                s[j2] += a[j2] * c - b[j2] * d;
+        }
+        for (int j2 = 0; j2 < N; j2++)
+            ok &= isfinite(s[j2]);
+    }
+    if (!ok)
+        inverse_ref(X, T->E, x);
+}
+
+/* X[k1][k2] = N^-2 sum_j x[j1][j2] conj(E[k1][j1] E[k2][j2]) for k1, k2 other
+   than N/2 (the entries at N/2 are not used: set to 0).  Each sum is
+   forward_ref's, its terms in its order, the products written out as in
+   inverse (x real: x conj(E) = x Re E + i x (-Im E), no library call); a
+   result that is not finite: forward_ref's. */
+static void forward(const double x[N][N], const twiddle_table *T, double complex X[N][N])
+{
+    double tr[N][N], ti[N][N]; /* t[j1][k2] */
+    for (int j1 = 0; j1 < N; j1++) {
+        double *sr = tr[j1], *si = ti[j1];
+        for (int k2 = 0; k2 < N; k2++)
+            sr[k2] = si[k2] = 0;
+        for (int j2 = 0; j2 < N; j2++) {
+            const double v = x[j1][j2], *c = T->ret[j2], *d = T->imt[j2];
+            for (int k2 = 0; k2 < N; k2++) {
+                sr[k2] += v * c[k2];
+                si[k2] += v * -d[k2];
+            }
+        }
+    }
+    int ok = 1;
+    for (int k1 = 0; k1 < N; k1++) {
+        double sr[N] = {0}, si[N] = {0};
+        if (k1 != N / 2)
+            for (int j1 = 0; j1 < N; j1++) {
+                const double c = T->re[k1][j1], d = -T->im[k1][j1], *a = tr[j1], *b = ti[j1];
+                for (int k2 = 0; k2 < N; k2++) {
+                    sr[k2] += a[k2] * c - b[k2] * d;
+                    si[k2] += a[k2] * d + b[k2] * c;
+                }
+            }
+        for (int k2 = 0; k2 < N; k2++) {
+            if (k1 == N / 2 || k2 == N / 2) {
+                X[k1][k2] = 0;
+                continue;
+            }
+            const double r = sr[k2] / (N * N), i = si[k2] / (N * N);
+            ok &= isfinite(r) && isfinite(i);
+            X[k1][k2] = CMPLX(r, i);
+        }
+    }
+    if (!ok)
+        forward_ref(x, T->E, X);
 }
 
 int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, const double A[2], double Omega[2],
@@ -101,9 +217,10 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
     if (!gsl_finite(Phi[1][0]) || !gsl_finite(Phi[0][1]) || !(fabs(dd) > 0))
         return sv_fail(err, NULL, 0, "torus", "the after-slew mode shapes are singular");
     const double MPi[2][2] = {{MP[1][1] / dd, -MP[0][1] / dd}, {-MP[1][0] / dd, MP[0][0] / dd}};
-    double complex E[N][N], Q[2][N][N], G[2][N][N], W[N][N];
+    double complex Q[2][N][N], G[2][N][N], W[N][N];
     double q[2][3][N][N], g[2][N][N];
-    twiddles(E);
+    twiddle_table E;
+    twiddles(&E);
     memset(Q, 0, sizeof Q);
     /* A_m sin tau_m: Q_m[e_m] = -i A_m / 2, Q_m[-e_m] = +i A_m / 2 */
     Q[0][1][0] = -I * A[0] / 2;
@@ -115,15 +232,15 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
     for (int it = 0; it < SV_TORUS_MAXIT && !converged; it++) {
         /* the grid values of q, q' = (Omega . d) q, q'' */
         for (int m = 0; m < 2; m++) {
-            inverse(Q[m], E, q[m][0]);
+            inverse(Q[m], &E, q[m][0]);
             for (int k1 = 0; k1 < N; k1++)
                 for (int k2 = 0; k2 < N; k2++)
                     W[k1][k2] = I * (wave(k1) * Om[0] + wave(k2) * Om[1]) * Q[m][k1][k2];
-            inverse(W, E, q[m][1]);
+            inverse(W, &E, q[m][1]);
             for (int k1 = 0; k1 < N; k1++)
                 for (int k2 = 0; k2 < N; k2++)
                     W[k1][k2] *= I * (wave(k1) * Om[0] + wave(k2) * Om[1]);
-            inverse(W, E, q[m][2]);
+            inverse(W, &E, q[m][2]);
         }
         /* g = q'' + Lambda q - (M_e Phi)^-1 (M(y) y'' + R) */
         for (int j1 = 0; j1 < N; j1++)
@@ -144,7 +261,7 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
         double Onew[2];
         int bad = 0;
         for (int m = 0; m < 2; m++) {
-            forward(g[m], E, G[m]);
+            forward(g[m], &E, G[m]);
             const double complex Ge = m ? G[1][0][1] : G[0][1][0];
             const double O2 = lam[m] + 2 * cimag(Ge) / A[m]; /* A[m] > 0: checked above */
             if (!(O2 > 0))
