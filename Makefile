@@ -228,9 +228,9 @@ $(R)/tex/u1win.tex: $(BUILD)/tests/test_errata scripts/report_tables.py
 $(R)/tex/errata.tex: paper/errata.tsv report/errata_math.tsv scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py errata $< report/errata_math.tsv > $@.tmp && mv $@.tmp $@
-$(R)/data/checkauthors%.tsv: cases/case%.ini paper/case%.printed paper/errata.tsv $(SV)
-	@mkdir -p $(dir $@)
-	$(SV) check $< paper/case$*.printed --radians paper --constants authors -o $@ || true
+# the same command as acheck%.tsv (--radians paper is the default): its table, copied
+$(R)/data/checkauthors%.tsv: $(R)/data/acheck%.tsv
+	cp $< $@
 $(R)/tex/verdict.tex: $(PCASES:%=$(R)/data/check%.tsv) $(PCASES:%=$(R)/data/checkauthors%.tsv) scripts/report_tables.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/report_tables.py verdict $(PCASES:%=$(R)/data/check%.tsv) -- $(PCASES:%=$(R)/data/checkauthors%.tsv) > $@.tmp && mv $@.tmp $@
@@ -438,17 +438,16 @@ $(R)/fig/workprec.tex: $(R)/data/workprec.tsv figures/workprec.gp | deps-report
 	$(call gpfig,figures/workprec.gp)
 
 # report/model.tex: the printed, derived and full models compared (issue 11 section 4)
-FRAGS += $(R)/tex/models.tex
-$(R)/tex/models.tex: $(CASES:%=cases/case%.ini) $(SV) scripts/model_table.py
-	@mkdir -p $(dir $@)
-	$(PY) scripts/model_table.py $(SV) tex $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
 # report/consistent.tex: the consistent model (foreshortening) on Cases 1-8 and its validity map
 # over slew rate x r_v (issue 19; an 11 x 11 grid, 363 integrations, about 5 s of CPU)
-FRAGS += $(R)/tex/consistent.tex $(R)/tex/consistmap.tex
+FRAGS += $(R)/tex/models.tex $(R)/tex/consistent.tex $(R)/tex/consistmap.tex
 FIGS  += $(R)/fig/consistmap.tex
-$(R)/tex/consistent.tex: $(CASES:%=cases/case%.ini) $(SV) scripts/consistent_study.py scripts/model_table.py
-	@mkdir -p $(dir $@)
-	$(PY) scripts/consistent_study.py $(SV) cases $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+# both tables from one run (issue 20): the derived and full integrations and frequencies of
+# Cases 1-8 that model_table.py and consistent_study.py each made are made once
+$(R)/tex/models.tex $(R)/tex/consistent.tex &: $(CASES:%=cases/case%.ini) $(SV) scripts/consistent_study.py scripts/model_table.py
+	@mkdir -p $(R)/tex
+	$(PY) scripts/consistent_study.py $(SV) cases --models-tex $(R)/tex/models.tex.tmp $(CASES:%=cases/case%.ini) \
+	  > $(R)/tex/consistent.tex.tmp && mv $(R)/tex/models.tex.tmp $(R)/tex/models.tex && mv $(R)/tex/consistent.tex.tmp $(R)/tex/consistent.tex
 $(R)/data/consistmap.tsv: cases/case1.ini $(SV) scripts/consistent_study.py scripts/model_table.py
 	@mkdir -p $(dir $@)
 	$(PY) scripts/consistent_study.py $(SV) map $< > $@.tmp && mv $@.tmp $@
@@ -574,7 +573,10 @@ clean:
 	rm -rf $(BUILD) report.pdf
 
 # ---------------------------------------------------------------- issue 18
-$(R)/tex/corrected.tex: $(SV) scripts/corrected_section.py $(CASES:%=cases/case%.ini) $(PCASES:%=paper/case%.printed)
+# corrected_section.py reads the corrected forms (solve JSON, LaTeX) and the improved form's
+# compare of the rules above rather than running the same commands again
+$(R)/tex/corrected.tex: $(SV) scripts/corrected_section.py $(CASES:%=cases/case%.ini) $(PCASES:%=paper/case%.printed) \
+    $(CASES:%=$(R)/data/corrform%.json) $(CASES:%=$(R)/data/corrform%.tex) $(CASES:%=$(CL)/cmp_improved_twelfth%.json)
 	@mkdir -p $(R)/tex $(R)/data
 	$(PY) scripts/corrected_section.py $(SV) $(R) > $(R)/data/corrected_section.txt
 $(R)/tex/correctedforms.tex $(R)/data/corrected_fig.tsv $(R)/data/corrected_fig.dt: $(R)/tex/corrected.tex

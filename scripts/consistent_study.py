@@ -7,9 +7,11 @@ Standard library only; every number comes from slewvop itself:
   rotating-beam --rate L --modes N --format json
 
 Usage:
-  consistent_study.py SLEWVOP cases CASE.ini...   Cases 1-8: frequencies of derived, full and
-        consistent, and how far the derived and full responses are from the consistent one
-        -> LaTeX (two tables and macros)
+  consistent_study.py SLEWVOP cases [--models-tex FILE] CASE.ini...   Cases 1-8: frequencies of
+        derived, full and consistent, and how far the derived and full responses are from the
+        consistent one -> LaTeX (two tables and macros); --models-tex FILE also writes
+        `model_table.py SLEWVOP tex CASE.ini...` to FILE, the runs both make (frequencies and
+        integrate of derived and full) made once
   consistent_study.py SLEWVOP map CASE.ini        the validity map over slew rate x stiffness (r_v)
         around the case: TSV 'rate r_v err_full err_derived' (see grid())
   consistent_study.py maptex MAP.tsv              the map's shares above the threshold -> macros
@@ -58,12 +60,14 @@ def rel_diff(a, b):
 
 
 def one_case(sv, case):
+    # model_table's run and series: with --models-tex the derived and full runs of model_table.py's
+    # table (the same commands) are made once
     d = {'case': case}
     for m in MODELS:
-        f = json.loads(run(sv, 'frequencies', case, '--model', m, '--format', 'json'))
+        f = json.loads(model_table.run(sv, 'frequencies', case, '--model', m, '--format', 'json', once=True))
         d['w_' + m] = (f['omega_p'], f['omega_v'])
     for end, n in SPANS:
-        s = {m: series(run(sv, 'integrate', case, '--model', m, '--to', end, '--points', str(n))) for m in MODELS}
+        s = {m: model_table.series(sv, case, m, end, n) for m in MODELS}
         for m in ('derived', 'full'):
             d[m + '_' + end] = rel_diff(s[m], s['consistent'])
     return d
@@ -221,7 +225,14 @@ def main():
         sys.exit(__doc__)
     sv, mode = sys.argv[1], sys.argv[2]
     if mode == 'cases':
-        sys.stdout.write(cases_tex(sv, sys.argv[3:]))
+        cases = sys.argv[3:]
+        if cases[:1] == ['--models-tex']:  # model_table.py's tables too, into FILE
+            if len(cases) < 3:
+                sys.exit(__doc__)
+            with open(cases[1], 'w', encoding='utf-8') as f:
+                f.write(model_table.tex([model_table.one_case(sv, c) for c in cases[2:]]))
+            cases = cases[2:]
+        sys.stdout.write(cases_tex(sv, cases))
     else:
         grid(sv, sys.argv[3])
 

@@ -62,9 +62,9 @@ def realistic(sv, n, seed, out, span):
                 dst[str(k)] = (d["psi"]["relative"], d["u"]["relative"])
                 if form == "improved":
                     warned += "warning:" in r.stderr
-                    sj = subprocess.run([sv, "solve", path, "--model", "derived", "--form", "improved", "--format",
-                                         "json"], capture_output=True, text=True)
-                    fallback += sj.returncode == 0 and '"slow"' not in sj.stdout
+                    # compare solves as solve does (the same options): its "slew_form" is "paper"
+                    # exactly where solve's JSON has no "slow" part (s->sf.on = 0, src/results.c)
+                    fallback += d["slew_form"] == "paper"
     return p, i, "%d of the improved forms warned about; %d kept the paper's form (iteration not converged)" % (
         warned, fallback), fallback
 

@@ -24,7 +24,11 @@ OUTDIR/tex/correctedforms.tex (the corrected forms, solve --format tex) and
 OUTDIR/data/corrected_fig.tsv (the errors along theta of the case the
 paper's form gets most wrong).  The relative error is compare's:
 max |closed form - numerics| / amplitude, amplitude = (max - min)/2 of the
-numerics over the span.  Standard library only."""
+numerics over the span.  Reads what the Makefile's rules of the same commands
+made (not run twice): OUTDIR/data/corrformN.json and corrformN.tex (solve
+--model derived --form improved --format json, tex) and
+OUTDIR/data/claims/cmp_improved_twelfthN.json (compare --form improved
+--format json --to twelfth, the default span).  Standard library only."""
 import json
 import math
 import os
@@ -40,6 +44,16 @@ def run(sv, args):
     if r.returncode:
         sys.exit("corrected_section.py: %s %s: %s" % (sv, " ".join(args), r.stderr.strip()))
     return r.stdout
+
+
+def made(out, name):
+    """a file of OUTDIR that the Makefile's rule of the same command made (read, not run again)"""
+    path = os.path.join(out, name)
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except OSError as e:
+        sys.exit("corrected_section.py: %s: %s (make it first: make %s)" % (path, e.strerror, path))
 
 
 def tsv(text):
@@ -143,7 +157,7 @@ def main(argv):
     rows, forms, series = [], [], {}
     for k in range(1, 9):
         case = "cases/case%d.ini" % k
-        js = json.loads(run(sv, ["solve", case, "--model", "derived", "--form", "improved", "--format", "json"]))
+        js = json.loads(made(out, "data/corrform%d.json" % k))
         slow = js["during"]["slow"]
         T = slow["T"]
         phi = slow["phi_v"]
@@ -184,10 +198,10 @@ def main(argv):
             row["jump"] = max(abs(v) for v in cmp_i["jump"].values())
             series[k, span] = (th, [a - b[1] for a, b in zip(pp, num)], [a[1] - b[1] for a, b in zip(cor, num)],
                                [a - b[3] for a, b in zip(pu, num)], [a[3] - b[3] for a, b in zip(cor, num)])
-        cmp_p = json.loads(run(sv, ["compare", case, "--form", "improved", "--format", "json"]))
+        cmp_p = json.loads(made(out, "data/claims/cmp_improved_twelfth%d.json" % k))
         row["jump_paper"] = max(abs(v) for v in cmp_p["jump"].values())
         rows.append(row)
-        forms.append(run(sv, ["solve", case, "--model", "derived", "--form", "improved", "--format", "tex"]))
+        forms.append(made(out, "data/corrform%d.tex" % k))
     # the case the paper's form gets most wrong over 1/12 orbit (the span of the
     # paper's figures; over one orbit it loses the vibration phase in every case)
     wspan = "twelfth"

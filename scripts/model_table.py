@@ -25,10 +25,22 @@ MODELS = ('paper', 'derived', 'full')
 SPANS = (('twelfth', 2001), ('orbit', 8001))
 
 
-def run(sv, *args):
+# a command on a case file runs once per process: scripts/consistent_study.py cases
+# --models-tex builds this table in the same process and asks for the same
+# derived and full integrations and frequencies (slewvop: same input, same bytes)
+_ONCE = {}
+
+
+def run(sv, *args, once=False):
+    """slewvop's stdout; once: remember it (never for a temporary file, whose name may come again)"""
+    key = (sv,) + args
+    if once and key in _ONCE:
+        return _ONCE[key]
     r = subprocess.run([sv] + list(args), capture_output=True, text=True, check=False)
     if r.returncode != 0:
         sys.exit('model_table: slewvop %s failed: %s' % (' '.join(args), r.stderr.strip()))
+    if once:
+        _ONCE[key] = r.stdout
     return r.stdout
 
 
@@ -43,8 +55,15 @@ def parse_series(out):
     return rows
 
 
+_SERIES = {}
+
+
 def series(sv, case, model, end, points):
-    return parse_series(run(sv, 'integrate', case, '--model', model, '--to', end, '--points', str(points)))
+    """integrate's (psi, u) of a case file, run and parsed once per process (see run; the list is shared: read only)"""
+    key = (sv, case, model, end, points)
+    if key not in _SERIES:
+        _SERIES[key] = parse_series(run(sv, 'integrate', case, '--model', model, '--to', end, '--points', str(points)))
+    return _SERIES[key]
 
 
 def rel_diff(a, b, cap=None):
@@ -77,7 +96,7 @@ def one_case(sv, case):
             title = m.group(1)
     d['title'] = title
     for m in MODELS:
-        f = json.loads(run(sv, 'frequencies', case, '--model', m, '--format', 'json'))
+        f = json.loads(run(sv, 'frequencies', case, '--model', m, '--format', 'json', once=True))
         d['freq_' + m] = (f['omega_p'], f['omega_v'])
         # the same linearisation with the gyroscopic C dropped (issue 16 item 2)
         d['noc_' + m] = (f['without_c']['omega_p'], f['without_c']['omega_v'])
