@@ -403,6 +403,7 @@ void sv_rates(const sv_linear *L, const double F[4], const double G[4], double A
    computed once per phase average (the same expressions as per node) */
 typedef struct {
     closed_form F;            /* (52) at theta = 0, the phases set per node */
+    double A[2], Aw[2], Aww[2]; /* form_eval_sc's A, A w, A w w of each free mode (velocity form, theta = 0) */
     double V3, U3, W2x, kfs;  /* 3V, 3U, 2W, k el b1 sin(alpha_f) of (38) */
     double S23, W22, kbs;     /* 3 S2, 2 W2, kb sin(alpha_f) of (39) */
 } fg_after_ctx;
@@ -417,6 +418,12 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
     /* psi~ = psi - psi0*, u of (52); the free phases t1, t2 (m[].g) per node */
     closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, 0.0}, {A->A_v, 0.0, L->omega_v, 0.0}}, NULL};
     C->F = F;
+    for (int m = 0; m < 2; m++) {
+        const double th = 0.0, w = m ? L->omega_v : L->omega_p;
+        C->A[m] = F.m[m].dA * th + F.m[m].A;
+        C->Aw[m] = C->A[m] * w;
+        C->Aww[m] = C->Aw[m] * w;
+    }
     double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
     double V = k * el * b1 * s1 + e * el * el * e4 * sA;
     double U = k * el * b1 * c1 + e * el * el * e4 * cA;
@@ -435,8 +442,21 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
    with m[].g = t1, t2 at theta = 0) */
 static void fg_after(const fg_after_ctx *C, const double sn[2], const double cs[2], double *f, double *g)
 {
+    /* form_eval_sc(&C->F, 0.0, 1, sn, cs, &x) with its phase-free products
+       taken from C (no forcing: C->F.f is NULL; u'' not used) */
+    const sv_linear *L = C->F.L;
+    double P[2], dP[2], ddP[2];
+    for (int k = 0; k < 2; k++) {
+        P[k] = C->A[k] * sn[k];
+        dP[k] = C->Aw[k] * cs[k];
+        ddP[k] = -(C->Aww[k] * sn[k]);
+    }
     lin_state x;
-    form_eval_sc(&C->F, 0.0, 1, sn, cs, &x);
+    x.p = C->F.c_psi + P[0] + L->alpha_p * P[1];
+    x.dp = dP[0] + L->alpha_p * dP[1];
+    x.ddp = ddP[0] + L->alpha_p * ddP[1];
+    x.u = C->F.c_u + L->alpha_v * P[0] + P[1];
+    x.du = L->alpha_v * dP[0] + dP[1];
     /* (38) */
     *f = C->V3 * x.p * x.u + C->U3 * x.p * x.p * x.u + C->W2x * x.p * x.p * x.p
        + C->kfs * (x.du + x.dp * x.du + x.ddp * x.u);

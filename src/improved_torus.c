@@ -76,29 +76,34 @@ static void forward_ref(const double x[N][N], const double complex E[N][N], doub
    the same floating-point operations, less those whose result is known: a
    complex product (a + ib)(c + id) is (ac - bd) + i(ad + bc) (C11 Annex G:
    the library call for a product whose two parts came out NaN is the only
-   other case, and a NaN or infinity anywhere leaves the result here not
+   other case, and a NaN or infinity in a term leaves the result here not
    finite), the imaginary part of the second sum is not formed (it is
-   discarded), and the terms of the Nyquist index N/2 are left out: its
-   twiddles are exact zeros, so with finite X (and X's row N/2 zero, as it
-   is: never set) they add +-0 to sums that start at +0 and can never become
-   -0 (round to nearest: x + (-x) = +0).  Where X is not finite, its row N/2
-   is not zero or the result is not finite, inverse_ref computes it: the
-   bytes are always inverse_ref's. */
+   discarded), and terms that are exact zeros are left out: those of the
+   Nyquist index N/2, whose twiddles are 0 (with X finite in column N/2 and
+   zero in row N/2, as it is: never set), and those of a row of X that is
+   zero (the first pass: two harmonics); a finite product with a zero is
+   +-0, and adding +-0 to a sum that starts at +0 changes nothing (round to
+   nearest: such a sum is never -0, x + (-x) = +0).  Where X breaks those
+   conditions or the result is not finite, inverse_ref computes it: the bytes
+   are always inverse_ref's. */
 static void inverse(const double complex X[N][N], const twiddle_table *T, double x[N][N])
 {
     double tr[N][N], ti[N][N]; /* t[k1][j2] */
-    int ok = 1;
-    for (int k1 = 0; k1 < N; k1++)
-        for (int k2 = 0; k2 < N; k2++) {
-            const double a = creal(X[k1][k2]), b = cimag(X[k1][k2]);
-            ok &= isfinite(a) && isfinite(b) && (k1 != N / 2 || (a == 0 && b == 0));
-        }
+    int ok = 1, row[N];        /* row[k1]: X[k1] not all zero */
+    for (int k = 0; k < N; k++) {
+        const double a = creal(X[k][N / 2]), b = cimag(X[k][N / 2]), c = creal(X[N / 2][k]), d = cimag(X[N / 2][k]);
+        ok &= isfinite(a) && isfinite(b) && c == 0 && d == 0;
+    }
     if (!ok) {
         inverse_ref(X, T->E, x);
         return;
     }
     for (int k1 = 0; k1 < N; k1++) {
-        if (k1 == N / 2)
+        int nz = 0;
+        for (int k2 = 0; k2 < N; k2++)
+            nz |= creal(X[k1][k2]) != 0 || cimag(X[k1][k2]) != 0;
+        row[k1] = nz && k1 != N / 2;
+        if (!row[k1])
             continue;
         double *sr = tr[k1], *si = ti[k1];
         for (int j2 = 0; j2 < N; j2++)
@@ -118,7 +123,7 @@ static void inverse(const double complex X[N][N], const twiddle_table *T, double
         for (int j2 = 0; j2 < N; j2++)
             s[j2] = 0;
         for (int k1 = 0; k1 < N; k1++) {
-            if (k1 == N / 2)
+            if (!row[k1])
                 continue;
             const double c = T->re[k1][j1], d = T->im[k1][j1], *a = tr[k1], *b = ti[k1];
             for (int j2 = 0; j2 < N; j2++)

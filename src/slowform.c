@@ -1,6 +1,7 @@
 /* slowform.c -- evaluation of the slowly varying frequency form (see slowform.h). */
 #include "slowform.h"
 #include <math.h>
+#include <stddef.h>
 
 void sv_poly_eval3(const double *c, int n, double x, double v[3])
 {
@@ -23,21 +24,35 @@ static void poly_theta(const double *c, int n, double th, double T, double v[3])
     v[2] /= T * T;
 }
 
-void sv_slowform_mode(const sv_slowform *F, int m, double th, double q[3])
+/* one free mode q_m and its two derivatives, and its basis (b may be NULL) */
+static void mode_eval(const sv_slowform *F, int m, double th, double q[3], sv_slowform_basis *b)
 {
-    double ph[3], W[3], a[3], b[3];
+    double ph[3], W[3], a[3], bb[3];
     poly_theta(F->phi[m], F->nphi, th, F->T, ph);
     poly_theta(F->w[m], F->nw, th, F->T, W);
     poly_theta(F->S[m], F->ne, th, F->T, a);
-    poly_theta(F->C[m], F->ne, th, F->T, b);
+    poly_theta(F->C[m], F->ne, th, F->T, bb);
     double sn = sin(ph[0]), cs = cos(ph[0]);
     /* E = S sin phi + C cos phi */
-    double E = a[0] * sn + b[0] * cs, Ec = a[0] * cs - b[0] * sn;
-    double dE = a[1] * sn + b[1] * cs + ph[1] * Ec;
-    double ddE = a[2] * sn + b[2] * cs + 2 * ph[1] * (a[1] * cs - b[1] * sn) + ph[2] * Ec - ph[1] * ph[1] * E;
+    double E = a[0] * sn + bb[0] * cs, Ec = a[0] * cs - bb[0] * sn;
+    double dE = a[1] * sn + bb[1] * cs + ph[1] * Ec;
+    double ddE = a[2] * sn + bb[2] * cs + 2 * ph[1] * (a[1] * cs - bb[1] * sn) + ph[2] * Ec - ph[1] * ph[1] * E;
     q[0] = W[0] * E;
     q[1] = W[1] * E + W[0] * dE;
     q[2] = W[2] * E + 2 * W[1] * dE + W[0] * ddE;
+    if (b) {
+        for (int k = 0; k < 3; k++) {
+            b->ph[k] = ph[k];
+            b->W[k] = W[k];
+        }
+        b->sn = sn;
+        b->cs = cs;
+    }
+}
+
+void sv_slowform_mode(const sv_slowform *F, int m, double th, double q[3])
+{
+    mode_eval(F, m, th, q, NULL);
 }
 
 void sv_slowform_shapes(const sv_slowform *F, double th, double av[3], double ap[3])
@@ -79,11 +94,12 @@ void sv_slowform_from_modes(const sv_slowform *F, double th, const double q[2], 
     de[1] = av[0] * dq[0] + av[1] * q[0] + dq[1];
 }
 
-void sv_slowform_eval(const sv_slowform *F, double th, double y[4], double acc[2])
+void sv_slowform_eval_ex(const sv_slowform *F, double th, double y[4], double acc[2], sv_slowform_basis b[2],
+                         double av[3], double ap[3])
 {
-    double qp[3], qv[3], av[3], ap[3];
-    sv_slowform_mode(F, 0, th, qp);
-    sv_slowform_mode(F, 1, th, qv);
+    double qp[3], qv[3];
+    mode_eval(F, 0, th, qp, &b[0]);
+    mode_eval(F, 1, th, qv, &b[1]);
     sv_slowform_shapes(F, th, av, ap);
     /* products: (a q)' = a q' + a' q, (a q)'' = a q'' + 2 a' q' + a'' q */
     double p[3] = {F->c_psi + qp[0] + ap[0] * qv[0], qp[1] + ap[0] * qv[1] + ap[1] * qv[0],
@@ -100,4 +116,11 @@ void sv_slowform_eval(const sv_slowform *F, double th, double y[4], double acc[2
         acc[0] = p[2];
         acc[1] = u[2];
     }
+}
+
+void sv_slowform_eval(const sv_slowform *F, double th, double y[4], double acc[2])
+{
+    sv_slowform_basis b[2];
+    double av[3], ap[3];
+    sv_slowform_eval_ex(F, th, y, acc, b, av, ap);
 }

@@ -76,4 +76,15 @@ void sv_slowform_from_modes(const sv_slowform *F, double theta, const double q[2
 
 void sv_slowform_eval(const sv_slowform *F, double theta, double y[4], double acc[2]);
 
+/* sv_slowform_eval with what it computes on the way, for a caller that needs
+   it too (slowfreq.c's Green's function): per free mode its phase phi_m and
+   WKB factor W_m (value and two theta-derivatives) and sin, cos of phi_m;
+   the mode shapes av, ap as sv_slowform_shapes gives them.  The same values,
+   bit for bit, as computing each again. */
+typedef struct {
+    double ph[3], W[3], sn, cs;
+} sv_slowform_basis;
+void sv_slowform_eval_ex(const sv_slowform *F, double theta, double y[4], double acc[2], sv_slowform_basis b[2],
+                         double av[3], double ap[3]);
+
 #endif

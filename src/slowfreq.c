@@ -1,4 +1,5 @@
 /* slowfreq.c -- the slowly varying frequency step (see slowfreq.h). */
+#define _POSIX_C_SOURCE 200809L /* pthread_once */
 #include "slowfreq.h"
 #include "improved.h"
 #include "slew.h"
@@ -6,6 +7,7 @@
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_multifit.h>
 #include <gsl/gsl_poly.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -148,9 +150,9 @@ enum { NGL = 20 };
 #define SV_SLOW_SLOWPHASE 1.0
 #define SV_SLOW_CONTRACT 0.5
 
-typedef struct {
-    double ph[3], W[3];
-} mode_basis;
+/* a free mode's phase and WKB factor at a point, and sin, cos of the phase
+   (the latter by basis_trig, or as sv_slowform_eval_ex computed them) */
+typedef sv_slowform_basis mode_basis;
 
 static void basis_at(const sv_slowform *F, int m, double th, mode_basis *b)
 {
@@ -158,15 +160,76 @@ static void basis_at(const sv_slowform *F, int m, double th, mode_basis *b)
     poly_theta(F->w[m], F->nw, th, F->T, b->W);
 }
 
+static void basis_trig(mode_basis *b)
+{
+    b->sn = sin(b->ph[0]);
+    b->cs = cos(b->ph[0]);
+}
+
 /* eta, eta', eta'' of one mode from X, Y (and rho) at a point */
 static void eta_of(const mode_basis *b, double X, double Y, double rho, double e[3])
 {
-    const double sn = sin(b->ph[0]), cs = cos(b->ph[0]), w = b->ph[1], dw = b->ph[2];
+    const double sn = b->sn, cs = b->cs, w = b->ph[1], dw = b->ph[2];
     const double E = X * sn - Y * cs, Q = X * cs + Y * sn;
     const double dE = w * Q, ddE = dw * Q + rho / b->W[0] - w * w * E;
     e[0] = b->W[0] * E;
     e[1] = b->W[1] * E + b->W[0] * dE;
     e[2] = b->W[2] * E + 2 * b->W[1] * dE + b->W[0] * ddE;
+}
+
+/* The Gauss-Legendre rule on [0, 1] and its integration matrix
+   S[i][j] = int_0^{x_i} l_j(t) dt, l_j the Lagrange basis on the nodes
+   (degree 19: the same 20-point rule on [0, x_i] is exact); the same for
+   every case, computed once per process (pthread_once: sweep's threads). */
+static struct {
+    int ok;
+    double xg[NGL], wg[NGL], S[NGL][NGL];
+} gl_rule;
+static pthread_once_t gl_once = PTHREAD_ONCE_INIT;
+
+static void gl_rule_init(void)
+{
+    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(NGL);
+    if (!tab)
+        return; /* gl_rule.ok = 0: out of memory */
+    double *xg = gl_rule.xg, *wg = gl_rule.wg;
+    for (int i = 0; i < NGL; i++)
+        gsl_integration_glfixed_point(0, 1, (size_t)i, &xg[i], &wg[i], tab);
+    gsl_integration_glfixed_table_free(tab);
+    /* l_j(x_i x_k) for all k side by side (each product in the order of q) */
+    for (int i = 0; i < NGL; i++)
+        for (int j = 0; j < NGL; j++) {
+            double t[NGL], l[NGL], sum = 0;
+            for (int k = 0; k < NGL; k++) {
+                t[k] = xg[i] * xg[k];
+                l[k] = 1;
+            }
+            for (int q = 0; q < NGL; q++)
+                if (q != j)
+                    for (int k = 0; k < NGL; k++)
+                        l[k] *= (t[k] - xg[q]) / (xg[j] - xg[q]);
+            for (int k = 0; k < NGL; k++)
+                sum += wg[k] * l[k];
+            gl_rule.S[i][j] = xg[i] * sum;
+        }
+    gl_rule.ok = 1;
+}
+
+/* What a node of the Green's function quadrature needs of the form itself:
+   the same in every pass (the form F does not change during the passes), so
+   computed once per node where the nodes are few enough to keep
+   (SV_SLOW_KEEP_NODES), else again in each pass (the same values). */
+#define SV_SLOW_KEEP_NODES 65536
+typedef struct {
+    double y[4], acc[2], av[3], ap[3]; /* the form (sv_slowform_eval) and its mode shapes */
+    sv_slew_state sl;                  /* alpha, alpha', alpha'' of (16) */
+    mode_basis b[2];                   /* phase and WKB factor of each free mode */
+} node_form;
+
+static void node_form_at(const sv_slowform *F, const sv_case *c, double th, node_form *v)
+{
+    sv_slowform_eval_ex(F, th, v->y, v->acc, v->b, v->av, v->ap);
+    sv_slew_eval(c, th, &v->sl);
 }
 
 static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, double st[4], sv_error *err)
@@ -181,42 +244,34 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
     if (!(np <= 2e5))
         return sv_fail(err, NULL, 0, "residual", "quadrature: %.6g panels do not fit", np);
     const long n = (long)np, nn = n * NGL;
-    gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(NGL);
+    pthread_once(&gl_once, gl_rule_init);
     /* per node and mode: the accumulated correction eta (3) and the pass's (3);
        per panel end and mode: the accumulated X, Y */
     double *buf = malloc(((size_t)nn * 12 + (size_t)(n + 1) * 9) * sizeof *buf);
-    if (!tab || !buf) {
-        gsl_integration_glfixed_table_free(tab);
+    if (!gl_rule.ok || !buf) {
         free(buf);
         return sv_fail(err, NULL, 0, NULL, "out of memory");
     }
+    /* the form at the nodes, kept over the passes (NULL: too many nodes, or
+       no memory for them: computed in each pass) */
+    node_form *keep = nn <= SV_SLOW_KEEP_NODES ? malloc((size_t)nn * sizeof *keep) : NULL;
     double *eta = buf, *etn = buf + (size_t)nn * 6, *sn = buf + (size_t)nn * 12;
     double *cx[2] = {sn + (n + 1), sn + 2 * (n + 1)}, *cy[2] = {sn + 3 * (n + 1), sn + 4 * (n + 1)};
     double *tx[2] = {sn + 5 * (n + 1), sn + 6 * (n + 1)}, *ty[2] = {sn + 7 * (n + 1), sn + 8 * (n + 1)};
-    double xg[NGL], wg[NGL], S[NGL][NGL];
-    for (int i = 0; i < NGL; i++)
-        gsl_integration_glfixed_point(0, 1, (size_t)i, &xg[i], &wg[i], tab);
-    gsl_integration_glfixed_table_free(tab);
-    /* S[i][j] = int_0^{x_i} l_j(t) dt, l_j the Lagrange basis on the nodes
-       (degree 19: the same 20-point rule on [0, x_i] is exact) */
-    for (int i = 0; i < NGL; i++)
-        for (int j = 0; j < NGL; j++) {
-            double sum = 0;
-            for (int k = 0; k < NGL; k++) {
-                double t = xg[i] * xg[k], l = 1;
-                for (int q = 0; q < NGL; q++)
-                    if (q != j)
-                        l *= (t - xg[q]) / (xg[j] - xg[q]);
-                sum += wg[k] * l;
-            }
-            S[i][j] = xg[i] * sum;
-        }
+    const double *xg = gl_rule.xg, *wg = gl_rule.wg;
+    const double(*S)[NGL] = gl_rule.S;
     memset(eta, 0, (size_t)nn * 6 * sizeof *eta);
     for (long j = 0; j <= n; j++) {
         sn[j] = (double)j / (double)n;
         cx[0][j] = cx[1][j] = cy[0][j] = cy[1][j] = 0;
     }
     const double h = T / (double)n;
+    double hS[NGL][NGL], hw[NGL]; /* h S[i][j], h wg[j] */
+    for (int i = 0; i < NGL; i++) {
+        hw[i] = h * wg[i];
+        for (int j = 0; j < NGL; j++)
+            hS[i][j] = h * S[i][j];
+    }
     double XT[2] = {0, 0}, YT[2] = {0, 0}, prev = 0;
     F->passes = 0;
     for (int pass = 0; pass < SV_SLOW_PASSES; pass++) {
@@ -227,11 +282,12 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
             mode_basis mb[2][NGL];
             for (int i = 0; i < NGL; i++) {
                 const long node = kp * NGL + i;
-                double th = h * ((double)kp + xg[i]), y[4], acc[2], M[2][2], R[2];
-                sv_slowform_eval(F, th, y, acc);
-                const double *ep = eta + node * 6, *ev = ep + 3;
-                double av[3], ap[3];
-                sv_slowform_shapes(F, th, av, ap);
+                double th = h * ((double)kp + xg[i]), M[2][2], R[2];
+                node_form here, *v = keep ? keep + node : &here;
+                if (!keep || pass == 0)
+                    node_form_at(F, &s->c, th, v);
+                double y[4] = {v->y[0], v->y[1], v->y[2], v->y[3]}, acc[2] = {v->acc[0], v->acc[1]};
+                const double *ep = eta + node * 6, *ev = ep + 3, *av = v->av, *ap = v->ap;
                 const double det = 1 - ap[0] * av[0];
                 y[0] += ep[0] + ap[0] * ev[0];
                 y[1] += ep[1] + ap[0] * ev[1] + ap[1] * ev[0];
@@ -239,9 +295,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                 y[2] += av[0] * ep[0] + ev[0];
                 y[3] += av[0] * ep[1] + av[1] * ep[0] + ev[1];
                 acc[1] += av[0] * ep[2] + 2 * av[1] * ep[1] + av[2] * ep[0] + ev[2];
-                sv_slew_state sl;
-                sv_slew_eval(&s->c, th, &sl);
-                sv_exact_parts(x, sl.a, sl.da, sl.dda, y, M, R);
+                sv_exact_parts(x, v->sl.a, v->sl.da, v->sl.dda, y, M, R);
                 double r0 = -(M[0][0] * acc[0] + M[0][1] * acc[1] + R[0]);
                 double r1 = -(M[1][0] * acc[0] + M[1][1] * acc[1] + R[1]);
                 double dm = M[0][0] * M[1][1] - M[0][1] * M[1][0];
@@ -249,24 +303,24 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                 rh[0][i] = (z0 - ap[0] * z1) / det;
                 rh[1][i] = (z1 - av[0] * z0) / det;
                 for (int m = 0; m < 2; m++) {
-                    basis_at(F, m, th, &mb[m][i]);
+                    mb[m][i] = v->b[m];
                     double g = rh[m][i] / (mb[m][i].W[0] * mb[m][i].ph[1]);
-                    ix[m][i] = g * cos(mb[m][i].ph[0]);
-                    iy[m][i] = g * sin(mb[m][i].ph[0]);
+                    ix[m][i] = g * mb[m][i].cs;
+                    iy[m][i] = g * mb[m][i].sn;
                 }
             }
             for (int m = 0; m < 2; m++) {
                 for (int i = 0; i < NGL; i++) {
                     double Xi = X[m], Yi = Y[m];
                     for (int j = 0; j < NGL; j++) {
-                        Xi += h * S[i][j] * ix[m][j];
-                        Yi += h * S[i][j] * iy[m][j];
+                        Xi += hS[i][j] * ix[m][j];
+                        Yi += hS[i][j] * iy[m][j];
                     }
                     eta_of(&mb[m][i], Xi, Yi, rh[m][i], etn + (kp * NGL + i) * 6 + 3 * m);
                 }
                 for (int j = 0; j < NGL; j++) {
-                    X[m] += h * wg[j] * ix[m][j];
-                    Y[m] += h * wg[j] * iy[m][j];
+                    X[m] += hw[j] * ix[m][j];
+                    Y[m] += hw[j] * iy[m][j];
                 }
                 tx[m][kp + 1] = X[m];
                 ty[m][kp + 1] = Y[m];
@@ -300,6 +354,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
     for (int m = 0; m < 2; m++) {
         mode_basis b;
         basis_at(F, m, T, &b);
+        basis_trig(&b);
         eta_of(&b, XT[m], YT[m], 0.0, e[m]);
     }
     double avT[3], apT[3];
@@ -344,6 +399,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
         F->fit_e[m] = ef;
     }
     F->ne = SV_SLOW_EDEG + 1;
+    free(keep);
     free(buf);
     return rc;
 }
