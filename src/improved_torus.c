@@ -1,7 +1,9 @@
 /* improved_torus.c -- the after-slew frequencies on the invariant torus (see improved_torus.h). */
+#define _POSIX_C_SOURCE 200809L /* pthread_once */
 #include "improved_torus.h"
 #include <complex.h>
 #include <gsl/gsl_math.h>
+#include <pthread.h>
 #include <string.h>
 
 enum { N = SV_TORUS_N };
@@ -20,8 +22,12 @@ typedef struct {
     double ret[N][N], imt[N][N]; /* [j][k] */
 } twiddle_table;
 
-static void twiddles(twiddle_table *T)
+static twiddle_table twiddle; /* the same in every call: once per process (pthread_once: sweep's threads) */
+static pthread_once_t twiddle_once = PTHREAD_ONCE_INIT;
+
+static void twiddles(void)
 {
+    twiddle_table *T = &twiddle;
     for (int k = 0; k < N; k++)
         for (int j = 0; j < N; j++) {
             T->E[k][j] = k == N / 2 ? 0 : cexp(I * 2 * M_PI * (double)(wave(k) * j) / N);
@@ -224,8 +230,8 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
     const double MPi[2][2] = {{MP[1][1] / dd, -MP[0][1] / dd}, {-MP[1][0] / dd, MP[0][0] / dd}};
     double complex Q[2][N][N], G[2][N][N], W[N][N];
     double q[2][3][N][N], g[2][N][N];
-    twiddle_table E;
-    twiddles(&E);
+    pthread_once(&twiddle_once, twiddles);
+    const twiddle_table *E = &twiddle;
     memset(Q, 0, sizeof Q);
     /* A_m sin tau_m: Q_m[e_m] = -i A_m / 2, Q_m[-e_m] = +i A_m / 2 */
     Q[0][1][0] = -I * A[0] / 2;
@@ -237,15 +243,15 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
     for (int it = 0; it < SV_TORUS_MAXIT && !converged; it++) {
         /* the grid values of q, q' = (Omega . d) q, q'' */
         for (int m = 0; m < 2; m++) {
-            inverse(Q[m], &E, q[m][0]);
+            inverse(Q[m], E, q[m][0]);
             for (int k1 = 0; k1 < N; k1++)
                 for (int k2 = 0; k2 < N; k2++)
                     W[k1][k2] = I * (wave(k1) * Om[0] + wave(k2) * Om[1]) * Q[m][k1][k2];
-            inverse(W, &E, q[m][1]);
+            inverse(W, E, q[m][1]);
             for (int k1 = 0; k1 < N; k1++)
                 for (int k2 = 0; k2 < N; k2++)
                     W[k1][k2] *= I * (wave(k1) * Om[0] + wave(k2) * Om[1]);
-            inverse(W, &E, q[m][2]);
+            inverse(W, E, q[m][2]);
         }
         /* g = q'' + Lambda q - (M_e Phi)^-1 (M(y) y'' + R) */
         for (int j1 = 0; j1 < N; j1++)
@@ -266,7 +272,7 @@ int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, 
         double Onew[2];
         int bad = 0;
         for (int m = 0; m < 2; m++) {
-            forward(g[m], &E, G[m]);
+            forward(g[m], E, G[m]);
             const double complex Ge = m ? G[1][0][1] : G[0][1][0];
             const double O2 = lam[m] + 2 * cimag(Ge) / A[m]; /* A[m] > 0: checked above */
             if (!(O2 > 0))

@@ -216,20 +216,46 @@ static void gl_rule_init(void)
 }
 
 /* What a node of the Green's function quadrature needs of the form itself:
-   the same in every pass (the form F does not change during the passes), so
-   computed once per node where the nodes are few enough to keep
-   (SV_SLOW_KEEP_NODES), else again in each pass (the same values). */
+   the same in every pass (the form F does not change during the passes).
+   Its trigonometric part (the form's value, which holds the forced terms,
+   sin and cos of the free phases, and alpha of (16)) is computed once per
+   node and kept where the nodes are few enough (SV_SLOW_KEEP_NODES; else
+   computed again in each pass); the polynomials (mode shapes, phases, WKB
+   factors) are evaluated again, as sv_slowform_eval_ex evaluates them: the
+   same values either way.  (Kept small: in a single run fresh memory costs
+   about as much as evaluating it again.) */
 #define SV_SLOW_KEEP_NODES 65536
 typedef struct {
-    double y[4], acc[2], av[3], ap[3]; /* the form (sv_slowform_eval) and its mode shapes */
-    sv_slew_state sl;                  /* alpha, alpha', alpha'' of (16) */
-    mode_basis b[2];                   /* phase and WKB factor of each free mode */
+    double y[4], acc[2];  /* the form (sv_slowform_eval) */
+    double sn[2], cs[2];  /* sin, cos of each free mode's phase */
+    sv_slew_state sl;     /* alpha, alpha', alpha'' of (16) */
+} node_trig;
+
+typedef struct {
+    node_trig t;
+    double av[3], ap[3]; /* the mode shapes */
+    mode_basis b[2];     /* phase and WKB factor of each free mode */
 } node_form;
 
 static void node_form_at(const sv_slowform *F, const sv_case *c, double th, node_form *v)
 {
-    sv_slowform_eval_ex(F, th, v->y, v->acc, v->b, v->av, v->ap);
-    sv_slew_eval(c, th, &v->sl);
+    sv_slowform_eval_ex(F, th, v->t.y, v->t.acc, v->b, v->av, v->ap);
+    for (int m = 0; m < 2; m++) {
+        v->t.sn[m] = v->b[m].sn;
+        v->t.cs[m] = v->b[m].cs;
+    }
+    sv_slew_eval(c, th, &v->t.sl);
+}
+
+static void node_form_kept(const sv_slowform *F, double th, const node_trig *t, node_form *v)
+{
+    v->t = *t;
+    sv_slowform_shapes(F, th, v->av, v->ap);
+    for (int m = 0; m < 2; m++) {
+        basis_at(F, m, th, &v->b[m]);
+        v->b[m].sn = t->sn[m];
+        v->b[m].cs = t->cs[m];
+    }
 }
 
 static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, double st[4], sv_error *err)
@@ -245,17 +271,19 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
         return sv_fail(err, NULL, 0, "residual", "quadrature: %.6g panels do not fit", np);
     const long n = (long)np, nn = n * NGL;
     pthread_once(&gl_once, gl_rule_init);
-    /* per node and mode: the accumulated correction eta (3) and the pass's (3);
+    /* per node and mode: the accumulated correction eta (3; each pass adds
+       its own to a node once it has used the node's: eta is not read after
+       the passes, so neither does a pass that is not kept need undoing);
        per panel end and mode: the accumulated X, Y */
-    double *buf = malloc(((size_t)nn * 12 + (size_t)(n + 1) * 9) * sizeof *buf);
+    double *buf = malloc(((size_t)nn * 6 + (size_t)(n + 1) * 9) * sizeof *buf);
     if (!gl_rule.ok || !buf) {
         free(buf);
         return sv_fail(err, NULL, 0, NULL, "out of memory");
     }
     /* the form at the nodes, kept over the passes (NULL: too many nodes, or
        no memory for them: computed in each pass) */
-    node_form *keep = nn <= SV_SLOW_KEEP_NODES ? malloc((size_t)nn * sizeof *keep) : NULL;
-    double *eta = buf, *etn = buf + (size_t)nn * 6, *sn = buf + (size_t)nn * 12;
+    node_trig *keep = nn <= SV_SLOW_KEEP_NODES ? malloc((size_t)nn * sizeof *keep) : NULL;
+    double *eta = buf, *sn = buf + (size_t)nn * 6;
     double *cx[2] = {sn + (n + 1), sn + 2 * (n + 1)}, *cy[2] = {sn + 3 * (n + 1), sn + 4 * (n + 1)};
     double *tx[2] = {sn + 5 * (n + 1), sn + 6 * (n + 1)}, *ty[2] = {sn + 7 * (n + 1), sn + 8 * (n + 1)};
     const double *xg = gl_rule.xg, *wg = gl_rule.wg;
@@ -275,7 +303,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
     double XT[2] = {0, 0}, YT[2] = {0, 0}, prev = 0;
     F->passes = 0;
     for (int pass = 0; pass < SV_SLOW_PASSES; pass++) {
-        double X[2] = {0, 0}, Y[2] = {0, 0};
+        double X[2] = {0, 0}, Y[2] = {0, 0}, big = 0; /* big: the pass's largest correction */
         tx[0][0] = tx[1][0] = ty[0][0] = ty[1][0] = 0;
         for (long kp = 0; kp < n; kp++) {
             double ix[2][NGL], iy[2][NGL], rh[2][NGL];
@@ -283,10 +311,14 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
             for (int i = 0; i < NGL; i++) {
                 const long node = kp * NGL + i;
                 double th = h * ((double)kp + xg[i]), M[2][2], R[2];
-                node_form here, *v = keep ? keep + node : &here;
-                if (!keep || pass == 0)
+                node_form here, *v = &here;
+                if (!keep || pass == 0) {
                     node_form_at(F, &s->c, th, v);
-                double y[4] = {v->y[0], v->y[1], v->y[2], v->y[3]}, acc[2] = {v->acc[0], v->acc[1]};
+                    if (keep)
+                        keep[node] = v->t;
+                } else
+                    node_form_kept(F, th, keep + node, v);
+                double y[4] = {v->t.y[0], v->t.y[1], v->t.y[2], v->t.y[3]}, acc[2] = {v->t.acc[0], v->t.acc[1]};
                 const double *ep = eta + node * 6, *ev = ep + 3, *av = v->av, *ap = v->ap;
                 const double det = 1 - ap[0] * av[0];
                 y[0] += ep[0] + ap[0] * ev[0];
@@ -295,7 +327,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                 y[2] += av[0] * ep[0] + ev[0];
                 y[3] += av[0] * ep[1] + av[1] * ep[0] + ev[1];
                 acc[1] += av[0] * ep[2] + 2 * av[1] * ep[1] + av[2] * ep[0] + ev[2];
-                sv_exact_parts(x, v->sl.a, v->sl.da, v->sl.dda, y, M, R);
+                sv_exact_parts(x, v->t.sl.a, v->t.sl.da, v->t.sl.dda, y, M, R);
                 double r0 = -(M[0][0] * acc[0] + M[0][1] * acc[1] + R[0]);
                 double r1 = -(M[1][0] * acc[0] + M[1][1] * acc[1] + R[1]);
                 double dm = M[0][0] * M[1][1] - M[0][1] * M[1][0];
@@ -309,6 +341,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                     iy[m][i] = g * mb[m][i].sn;
                 }
             }
+            double etn[NGL][6]; /* the pass's correction at the panel's nodes */
             for (int m = 0; m < 2; m++) {
                 for (int i = 0; i < NGL; i++) {
                     double Xi = X[m], Yi = Y[m];
@@ -316,7 +349,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                         Xi += hS[i][j] * ix[m][j];
                         Yi += hS[i][j] * iy[m][j];
                     }
-                    eta_of(&mb[m][i], Xi, Yi, rh[m][i], etn + (kp * NGL + i) * 6 + 3 * m);
+                    eta_of(&mb[m][i], Xi, Yi, rh[m][i], etn[i] + 3 * m);
                 }
                 for (int j = 0; j < NGL; j++) {
                     X[m] += hw[j] * ix[m][j];
@@ -325,12 +358,15 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                 tx[m][kp + 1] = X[m];
                 ty[m][kp + 1] = Y[m];
             }
+            for (int i = 0; i < NGL; i++) {
+                double *ep = eta + (kp * NGL + i) * 6;
+                big = fmax(big, fmax(fabs(etn[i][0]), fabs(etn[i][3])));
+                for (int k = 0; k < 6; k++)
+                    ep[k] += etn[i][k];
+            }
         }
         /* a pass is kept only while the iteration contracts: its largest
            correction below SV_SLOW_CONTRACT of the previous pass's */
-        double big = 0;
-        for (long q = 0; q < nn; q++)
-            big = fmax(big, fmax(fabs(etn[q * 6]), fabs(etn[q * 6 + 3])));
         if (!gsl_finite(big) || (pass > 0 && big > SV_SLOW_CONTRACT * prev))
             break;
         prev = big;
@@ -341,8 +377,6 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
                 cx[m][j] += tx[m][j];
                 cy[m][j] += ty[m][j];
             }
-        for (long q = 0; q < nn * 6; q++)
-            eta[q] += etn[q];
         for (int m = 0; m < 2; m++) {
             XT[m] += X[m];
             YT[m] += Y[m];
