@@ -111,33 +111,48 @@ static void inverse(const double complex X[N][N], const twiddle_table *T, double
         row[k1] = nz && k1 != N / 2;
         if (!row[k1])
             continue;
-        double *sr = tr[k1], *si = ti[k1];
-        for (int j2 = 0; j2 < N; j2++)
-            sr[j2] = si[j2] = 0;
-        for (int k2 = 0; k2 < N; k2++) {
-            if (k2 == N / 2)
-                continue;
-            const double a = creal(X[k1][k2]), b = cimag(X[k1][k2]), *c = T->re[k2], *d = T->im[k2];
-            for (int j2 = 0; j2 < N; j2++) {
-                sr[j2] += a * c[j2] - b * d[j2];
-                si[j2] += a * d[j2] + b * c[j2];
+        /* four sums at a time, each in a variable of its own (kept in registers) */
+        for (int j2 = 0; j2 < N; j2 += 4) {
+            double r0 = 0, r1 = 0, r2 = 0, r3 = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
+            for (int k2 = 0; k2 < N; k2++) {
+                if (k2 == N / 2)
+                    continue;
+                const double a = creal(X[k1][k2]), b = cimag(X[k1][k2]), *c = T->re[k2] + j2, *d = T->im[k2] + j2;
+                r0 += a * c[0] - b * d[0];
+                r1 += a * c[1] - b * d[1];
+                r2 += a * c[2] - b * d[2];
+                r3 += a * c[3] - b * d[3];
+                i0 += a * d[0] + b * c[0];
+                i1 += a * d[1] + b * c[1];
+                i2 += a * d[2] + b * c[2];
+                i3 += a * d[3] + b * c[3];
             }
+            double *r = tr[k1] + j2, *i = ti[k1] + j2;
+            r[0] = r0, r[1] = r1, r[2] = r2, r[3] = r3;
+            i[0] = i0, i[1] = i1, i[2] = i2, i[3] = i3;
         }
     }
-    for (int j1 = 0; j1 < N; j1++) {
-        double *s = x[j1];
-        for (int j2 = 0; j2 < N; j2++)
-            s[j2] = 0;
-        for (int k1 = 0; k1 < N; k1++) {
-            if (!row[k1])
-                continue;
-            const double c = T->re[k1][j1], d = T->im[k1][j1], *a = tr[k1], *b = ti[k1];
-            for (int j2 = 0; j2 < N; j2++)
-                s[j2] += a[j2] * c - b[j2] * d;
+    for (int j1 = 0; j1 < N; j1++)
+        for (int j2 = 0; j2 < N; j2 += 8) { /* eight sums at a time */
+            double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
+            for (int k1 = 0; k1 < N; k1++) {
+                if (!row[k1])
+                    continue;
+                const double c = T->re[k1][j1], d = T->im[k1][j1], *a = tr[k1] + j2, *b = ti[k1] + j2;
+                s0 += a[0] * c - b[0] * d;
+                s1 += a[1] * c - b[1] * d;
+                s2 += a[2] * c - b[2] * d;
+                s3 += a[3] * c - b[3] * d;
+                s4 += a[4] * c - b[4] * d;
+                s5 += a[5] * c - b[5] * d;
+                s6 += a[6] * c - b[6] * d;
+                s7 += a[7] * c - b[7] * d;
+            }
+            double *o = x[j1] + j2;
+            o[0] = s0, o[1] = s1, o[2] = s2, o[3] = s3, o[4] = s4, o[5] = s5, o[6] = s6, o[7] = s7;
+            for (int l = 0; l < 8; l++)
+                ok &= isfinite(o[l]);
         }
-        for (int j2 = 0; j2 < N; j2++)
-            ok &= isfinite(s[j2]);
-    }
     if (!ok)
         inverse_ref(X, T->E, x);
 }
@@ -150,39 +165,54 @@ static void inverse(const double complex X[N][N], const twiddle_table *T, double
 static void forward(const double x[N][N], const twiddle_table *T, double complex X[N][N])
 {
     double tr[N][N], ti[N][N]; /* t[j1][k2] */
-    for (int j1 = 0; j1 < N; j1++) {
-        double *sr = tr[j1], *si = ti[j1];
-        for (int k2 = 0; k2 < N; k2++)
-            sr[k2] = si[k2] = 0;
-        for (int j2 = 0; j2 < N; j2++) {
-            const double v = x[j1][j2], *c = T->ret[j2], *d = T->imt[j2];
-            for (int k2 = 0; k2 < N; k2++) {
-                sr[k2] += v * c[k2];
-                si[k2] += v * -d[k2];
+    for (int j1 = 0; j1 < N; j1++)
+        for (int k2 = 0; k2 < N; k2 += 4) { /* four sums at a time, as in inverse */
+            double r0 = 0, r1 = 0, r2 = 0, r3 = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
+            for (int j2 = 0; j2 < N; j2++) {
+                const double v = x[j1][j2], *c = T->ret[j2] + k2, *d = T->imt[j2] + k2;
+                r0 += v * c[0];
+                r1 += v * c[1];
+                r2 += v * c[2];
+                r3 += v * c[3];
+                i0 += v * -d[0];
+                i1 += v * -d[1];
+                i2 += v * -d[2];
+                i3 += v * -d[3];
             }
+            double *r = tr[j1] + k2, *i = ti[j1] + k2;
+            r[0] = r0, r[1] = r1, r[2] = r2, r[3] = r3;
+            i[0] = i0, i[1] = i1, i[2] = i2, i[3] = i3;
         }
-    }
     int ok = 1;
-    for (int k1 = 0; k1 < N; k1++) {
-        double sr[N] = {0}, si[N] = {0};
-        if (k1 != N / 2)
-            for (int j1 = 0; j1 < N; j1++) {
-                const double c = T->re[k1][j1], d = -T->im[k1][j1], *a = tr[j1], *b = ti[j1];
-                for (int k2 = 0; k2 < N; k2++) {
-                    sr[k2] += a[k2] * c - b[k2] * d;
-                    si[k2] += a[k2] * d + b[k2] * c;
+    for (int k1 = 0; k1 < N; k1++)
+        for (int k2 = 0; k2 < N; k2 += 4) {
+            double r[4] = {0, 0, 0, 0}, i[4] = {0, 0, 0, 0};
+            if (k1 != N / 2) {
+                double r0 = 0, r1 = 0, r2 = 0, r3 = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
+                for (int j1 = 0; j1 < N; j1++) {
+                    const double c = T->re[k1][j1], d = -T->im[k1][j1], *a = tr[j1] + k2, *b = ti[j1] + k2;
+                    r0 += a[0] * c - b[0] * d;
+                    r1 += a[1] * c - b[1] * d;
+                    r2 += a[2] * c - b[2] * d;
+                    r3 += a[3] * c - b[3] * d;
+                    i0 += a[0] * d + b[0] * c;
+                    i1 += a[1] * d + b[1] * c;
+                    i2 += a[2] * d + b[2] * c;
+                    i3 += a[3] * d + b[3] * c;
                 }
+                r[0] = r0, r[1] = r1, r[2] = r2, r[3] = r3;
+                i[0] = i0, i[1] = i1, i[2] = i2, i[3] = i3;
             }
-        for (int k2 = 0; k2 < N; k2++) {
-            if (k1 == N / 2 || k2 == N / 2) {
-                X[k1][k2] = 0;
-                continue;
+            for (int l = 0; l < 4; l++) {
+                if (k1 == N / 2 || k2 + l == N / 2) {
+                    X[k1][k2 + l] = 0;
+                    continue;
+                }
+                const double re = r[l] / (N * N), im = i[l] / (N * N);
+                ok &= isfinite(re) && isfinite(im);
+                X[k1][k2 + l] = CMPLX(re, im);
             }
-            const double r = sr[k2] / (N * N), i = si[k2] / (N * N);
-            ok &= isfinite(r) && isfinite(i);
-            X[k1][k2] = CMPLX(r, i);
         }
-    }
     if (!ok)
         forward_ref(x, T->E, X);
 }
