@@ -4,7 +4,7 @@
 Draws N spacecraft (a fixed seed, so the same bytes every build) from ranges
 around the paper's cases -- none of them one of the 8 cases -- writes each as a
 case file in DIR, and runs `compare --to orbit --format json` with --form
-paper and --form improved.  Prints TSV: the drawn values, psi.relative and
+paper and --form improved (one process each for all N: compare_all).  Prints TSV: the drawn values, psi.relative and
 u.relative of both forms, the number of validity warnings (stderr) and a status (ok, or the first word of the error).
 J01 = 0.1 and J02 = 0.5 as in the paper; J03 on [0.4, 0.6], where the
 triangle inequalities of a body's principal moments hold (J03 <= J01 + J02,
@@ -27,13 +27,40 @@ def case_text(v):
                 g(k) for k in ("epsilon", "length_ratio", "r_v", "J03", "alpha0", "delta_alpha", "delta_theta", "psi", "u"))
 
 
-def rel(sv, path, form):
-    p = subprocess.run([sv, "compare", path, "--to", "orbit", "--format", "json", "--form", form],
-                       capture_output=True, text=True)
-    if p.returncode:
-        return None, (p.stderr.split(":")[-1].strip().split() or ["error"])[0]
-    d = json.loads(p.stdout)
-    warned = sum(1 for line in p.stderr.splitlines() if "warning:" in line)
+def compare_all(sv, paths, args):
+    """[(returncode, JSON or None, stderr)] of `slewvop compare PATH ARGS --format json`
+    for each path, as if run one by one: one process for all of them (compare
+    A.ini B.ini ...: one JSON array, each warning line naming its file); one
+    process each where that fails (an error in one of them) or a line of its
+    stderr names no file of the list"""
+    if len(paths) > 1:
+        p = subprocess.run([sv, "compare"] + list(paths) + list(args) + ["--format", "json"],
+                           capture_output=True, text=True)
+        if p.returncode == 0:
+            objs = json.loads(p.stdout)
+            err = {path: [] for path in paths}
+            ok = len(objs) == len(paths) and len(err) == len(paths)
+            head = "slewvop: warning: "
+            for line in p.stderr.splitlines(keepends=True):
+                name = line[len(head):].split(": ", 1)[0] if line.startswith(head) else None
+                if name in err:
+                    err[name].append(line)
+                else:
+                    ok = False
+            if ok:
+                return [(0, d, "".join(err[path])) for d, path in zip(objs, paths)]
+    out = []
+    for path in paths:
+        p = subprocess.run([sv, "compare", path] + list(args) + ["--format", "json"], capture_output=True, text=True)
+        out.append((p.returncode, json.loads(p.stdout) if p.returncode == 0 else None, p.stderr))
+    return out
+
+
+def rel(run):
+    rc, d, stderr = run
+    if rc:
+        return None, (stderr.split(":")[-1].strip().split() or ["error"])[0]
+    warned = sum(1 for line in stderr.splitlines() if "warning:" in line)
     return (d["psi"]["relative"], d["u"]["relative"], warned), "ok"
 
 
@@ -42,13 +69,18 @@ def main(argv):
     os.makedirs(out, exist_ok=True)
     rng = random.Random(seed)
     print("# " + " ".join(r[0] for r in RANGES) + " paper_psi_rel paper_u_rel improved_psi_rel improved_u_rel warnings status")
+    draws, paths = [], []
     for i in range(n):
         v = {k: lo + (hi - lo) * rng.random() for k, lo, hi, _ in RANGES}
         path = os.path.join(out, "r%03d.ini" % i)
         with open(path, "w") as f:
             f.write(case_text(v))
-        a, sa = rel(sv, path, "paper")
-        b, sb = rel(sv, path, "improved")
+        draws.append(v)
+        paths.append(path)
+    runs = {form: compare_all(sv, paths, ["--to", "orbit", "--form", form]) for form in ("paper", "improved")}
+    for i, v in enumerate(draws):
+        a, sa = rel(runs["paper"][i])
+        b, sb = rel(runs["improved"][i])
         vals = " ".join("%.6g" % v[r[0]] for r in RANGES)
         if a and b:
             print("%s %.6e %.6e %.6e %.6e %d ok" % (vals, a[0], a[1], b[0], b[1], a[2]))

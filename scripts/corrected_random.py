@@ -8,7 +8,7 @@ spacecraft of scripts/claims_random.py (ranges around the paper's cases,
 with J03 on [0.4, 0.6] so that the body with J01 = 0.1, J02 = 0.5 satisfies
 the triangle inequalities (claims_random.py's 0.5-0.9 does not above 0.6),
 written to DIR), each compared over SPAN (default orbit; twelfth: 1/12 orbit) (`compare --to orbit --model
-derived --format json`).  Pairs the spacecraft and prints, over those both
+derived --format json`, one process for all: claims_random.compare_all).  Pairs the spacecraft and prints, over those both
 forms compared:
 the share where the improved form is better or equal (within 1e-3 of the
 response) in psi and in u, the median improvement (paper minus improved
@@ -42,26 +42,28 @@ def rows(sv, case, n, seed, extra):
 
 
 def realistic(sv, n, seed, out, span):
-    import json, os, random
+    import os, random
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import claims_random as cr
     os.makedirs(out, exist_ok=True)
     rng = random.Random(seed)
     p, i, warned, fallback = {}, {}, 0, 0
     ranges = [(key, 0.4, 0.6, u) if key == "J03" else (key, lo, hi, u) for key, lo, hi, u in cr.RANGES]
+    paths = []
     for k in range(n):
         v = {key: lo + (hi - lo) * rng.random() for key, lo, hi, _ in ranges}
         path = os.path.join(out, "r%03d.ini" % k)
         with open(path, "w") as f:
             f.write(cr.case_text(v))
-        for form, dst in (("paper", p), ("improved", i)):
-            r = subprocess.run([sv, "compare", path, "--to", span, "--model", "derived", "--format", "json",
-                                "--form", form], capture_output=True, text=True)
-            if r.returncode == 0:
-                d = json.loads(r.stdout)
+        paths.append(path)
+    for form, dst in (("paper", p), ("improved", i)):
+        # one process for all n (claims_random.compare_all: as if one by one)
+        for k, (rc, d, stderr) in enumerate(cr.compare_all(sv, paths, ["--to", span, "--model", "derived",
+                                                                        "--form", form])):
+            if rc == 0:
                 dst[str(k)] = (d["psi"]["relative"], d["u"]["relative"])
                 if form == "improved":
-                    warned += "warning:" in r.stderr
+                    warned += "warning:" in stderr
                     # compare solves as solve does (the same options): its "slew_form" is "paper"
                     # exactly where solve's JSON has no "slow" part (s->sf.on = 0, src/results.c)
                     fallback += d["slew_form"] == "paper"

@@ -53,6 +53,8 @@ typedef struct {
     char format_default[16];
     const char *pos[4];
     int npos;
+    const char **more;  /* compare: the case files after the first (argv's, in order) */
+    int nmore;
     sv_radians_mode rad;
     const char *to;
     long points;
@@ -398,6 +400,7 @@ typedef struct command {
     const char *options; /* the names of options[] it takes, space-separated */
     const char *formats; /* its --format words, the default first (NULL: no --format) */
     int modes_max;       /* its largest --modes (0: no --modes) */
+    int more;            /* 1: more of the last positional may follow (compare A.ini B.ini ...) */
 } command;
 
 /* the command's row of help.c: its line in the main help and its --help
@@ -466,9 +469,15 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
             if (sp->set(o, val))
                 return 1;
         } else {
-            if (o->npos >= cmd->npos)
+            if (o->npos < cmd->npos) {
+                o->pos[o->npos++] = a;
+            } else if (cmd->more && o->npos > 0) {
+                if (!o->more && !(o->more = malloc((size_t)argc * sizeof *o->more)))
+                    return usage(o, "out of memory for the argument list");
+                o->more[o->nmore++] = a;
+            } else {
                 return usage(o, "unexpected argument '%s' (see --help)", a);
-            o->pos[o->npos++] = a;
+            }
         }
     }
     if (o->npos < cmd->npos)
@@ -723,12 +732,13 @@ static int cmd_check(opts *o)
 
 /* ---- compare, trace ---- */
 
-static int cmd_compare(opts *o)
+/* compare of the case file o->pos[0], its output appended to b; 1 after the
+   error message */
+static int compare_one(opts *o, sv_buf *b)
 {
-    if (pick_format(o))
-        return 1;
     sv_case c;
     static sv_solution s;
+    memset(&s, 0, sizeof s); /* each case file from the state of the first (a zero static) */
     if (load_and_solve(o, &c, &s))
         return 1;
     print_warnings(o, &s);
@@ -750,11 +760,42 @@ static int cmd_compare(opts *o)
     if (sv_compare_handover(&s, &io, end, (size_t)o->points, f == SV_CMP_TSV, o->handover_exact, f == SV_CMP_JSON,
                             &cmp, &e))
         return report(o->pos[0], &e);
-    sv_buf b;
-    sv_buf_init(&b);
-    sv_results_compare(&b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp, c.consts.set);
+    sv_results_compare(b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp, c.consts.set);
     if (f == SV_CMP_TSV)
         sv_comparison_free(&cmp);
+    return 0;
+}
+
+/* compare A.ini [B.ini ...]: one case file as it always was; several (JSON
+   only) each as if alone -- its own default --points, its warnings naming it
+   on stderr -- their objects in one JSON array, in order.  An error in any of
+   them is its one line, exit 1 and no output.  One process for many small
+   compares (the report's random spacecraft: a process start is ~3 ms of a
+   7 ms compare). */
+static int cmd_compare(opts *o)
+{
+    if (pick_format(o))
+        return 1;
+    if (o->nmore && strcmp(o->format, "json") != 0)
+        return usage(o, "unexpected argument '%s' (several case files need --format json: one JSON array)", o->more[0]);
+    const char *first = o->pos[0];
+    const long points = o->points;
+    sv_buf b;
+    sv_buf_init(&b);
+    if (o->nmore)
+        sv_buf_puts(&b, "[\n");
+    for (int i = 0; i <= o->nmore; i++) {
+        o->pos[0] = i ? o->more[i - 1] : first;
+        o->points = points; /* not given: each file its own default */
+        if (i)
+            sv_buf_puts(&b, ",\n");
+        if (compare_one(o, &b)) {
+            sv_buf_free(&b);
+            return 1;
+        }
+    }
+    if (o->nmore)
+        sv_buf_puts(&b, "]\n");
     return finish(o, &b);
 }
 
@@ -947,32 +988,32 @@ static int cmd_rotating_beam(opts *o)
 
 static const command commands[] = {
     {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
-     NULL, SV_MODES_MAX},
+     NULL, SV_MODES_MAX, 0},
     {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form --constants",
-     "paper json tex", 0},
+     "paper json tex", 0, 0},
     {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form --constants",
-     NULL, 0},
+     NULL, 0, 0},
     {"check", cmd_check, 2, "--radians --ledger -o --start --constants --scan --format --with-printed-rates",
-     "tsv json", 0},
+     "tsv json", 0, 0},
     {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --form --handover --constants",
-     "text json tsv", 0},
+     "text json tsv", 0, 1},
     {"budget", cmd_budget, 1, "--radians --to --tol --stepper --format -o",
-     "text json", 0},
+     "text json", 0, 0},
     {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise -o --start --model --form --constants",
-     "text tex", 0},
+     "text tex", 0, 0},
     {"sweep", cmd_sweep, 1, "--radians --vary --random --seed --points -j -o --form --constants --model",
-     NULL, 0},
+     NULL, 0, 0},
     {"frequencies", cmd_frequencies, 1, "--radians --model --modes --format -o",
-     "text json", SV_MODES_MAX},
+     "text json", SV_MODES_MAX, 0},
     {"truncation", cmd_truncation, 1, "--radians --modes --model --to --points --format -o --allow-long",
-     "text json", SV_MODES_MAX},
+     "text json", SV_MODES_MAX, 0},
     {"params", cmd_params, 1, "--radians --format -o",
-     "text json", 0},
+     "text json", 0, 0},
     {"rotating-beam", cmd_rotating_beam, 0, "--rate --hub-radius --modes --format -o",
-     "text json", SV_RITZ_MAX},
+     "text json", SV_RITZ_MAX, 0},
     {"warmup", cmd_warmup, 0, "--to --points --format -o --omega --eps --mu --beta --x0 --v0",
-     "tsv json", 0},
-    {NULL, NULL, 0, NULL, NULL, 0},
+     "tsv json", 0, 0},
+    {NULL, NULL, 0, NULL, NULL, 0, 0},
 };
 
 static void main_help(FILE *f)
@@ -1007,16 +1048,21 @@ int sv_cli_main(int argc, char **argv)
         if (strcmp(c->name, argv[1]) == 0) {
             opts o;
             int r = parse_opts(argc, argv, c, &o);
-            if (r)
+            if (r) {
+                free(o.more);
                 return r == 2 ? help_written() : 1;
-            for (int i = 0; i < o.npos; i++)
-                if (out_is_input(&o, o.pos[i]))
-                    return 1;
-            if (o.ledger && out_is_input(&o, o.ledger))
-                return 1;
-            sv_progress_enable(isatty(STDERR_FILENO)); /* work over 2 s: a progress line */
-            int rc = c->run(&o);
-            sv_progress_done();
+            }
+            int rc = 0;
+            for (int i = 0; i < o.npos + o.nmore && !rc; i++)
+                rc = out_is_input(&o, i < o.npos ? o.pos[i] : o.more[i - o.npos]);
+            if (!rc && o.ledger)
+                rc = out_is_input(&o, o.ledger);
+            if (!rc) {
+                sv_progress_enable(isatty(STDERR_FILENO)); /* work over 2 s: a progress line */
+                rc = c->run(&o);
+                sv_progress_done();
+            }
+            free(o.more);
             return rc;
         }
     fprintf(stderr, "slewvop: unknown command '%s' (see slewvop --help)\n", argv[1]);

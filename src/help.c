@@ -157,8 +157,8 @@ static const char help_check[] =
     "  --format tsv|json     TSV (default) or one JSON object, with \"constants\"\n";
 
 static const char help_compare[] =
-    "usage: slewvop compare CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
-    "         [--tol T] [--stepper S] [--format text|json|tsv] [-o FILE]\n"
+    "usage: slewvop compare CASE.ini [CASE.ini ...] [--radians paper|exact] [--to END]\n"
+    "         [--points N] [--tol T] [--stepper S] [--format text|json|tsv] [-o FILE]\n"
     "\n"
     "The closed form (51)/(52) and the linear solution (40) against the numerical\n"
     "solution of (12)-(15) on N evenly spaced points to END (default twelfth):\n"
@@ -183,7 +183,10 @@ static const char help_compare[] =
     "          the closed form's hand-over (closed form minus numerics) in both\n"
     "          modes.\n"
     "  --constants printed|authors, --start  as for solve (the closed form and\n"
-    "                  the exact equations alike)\n";
+    "                  the exact equations alike)\n"
+    "Several case files (--format json only): one JSON array of their objects, in\n"
+    "order, each computed as if alone (its own default N; its warnings name it on\n"
+    "stderr); an error in any of them is its one line, exit 1 and no output.\n";
 
 static const char help_budget[] =
     "usage: slewvop budget CASE.ini [--radians paper|exact] [--to END] [--tol T]\n"
