@@ -30,7 +30,11 @@ void sv_eom_slew_parts(const sv_model *m, double a, double da, double dda,
     const double e = c->eps, el = c->eps_l, k = m->k.k, e3 = m->k.eps3, e4 = m->k.eps4;
     const double b1 = m->k.beta1, b2 = m->k.beta2, bm = m->k.beta1_mass; /* params.h */
     const double psi = y[0], dpsi = y[1], u = y[2], du = y[3];
-    const double s = sin(a), co = cos(a), s2 = sin(2 * a), c2 = cos(2 * a);
+    /* at alpha_f (the after-slew equations: the torus grid evaluates them
+       thousands of times) the values sv_model_init computed of it */
+    const int at_f = a == m->af && signbit(a) == signbit(m->af);
+    const double s = at_f ? m->s_af : sin(a), co = at_f ? m->c_af : cos(a);
+    const double s2 = at_f ? m->s2_af : sin(2 * a), c2 = at_f ? m->c2_af : cos(2 * a);
     const double S2p = sin(2 * psi), C2p = cos(2 * psi);
 
     /* (12) */

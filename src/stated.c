@@ -270,7 +270,10 @@ static void raw_parts(const sv_stated *s, double a, double co, double si, double
 void sv_stated_parts(const sv_stated *s, double a, double da, double dda, const double *y, double *M, double *R)
 {
     double m0u, dm[SV_MODES_MAX];
-    raw_parts(s, a, cos(a), sin(a), da, dda, y, M, R, &m0u, dm);
+    /* at alpha_f (the torus grid: thousands of calls) the values
+       sv_stated_init computed of it (the same sign of zero: sin(-0) = -0) */
+    const int at_f = a == s->af && signbit(a) == signbit(s->af);
+    raw_parts(s, a, at_f ? s->co_f : cos(a), at_f ? s->s_f : sin(a), da, dda, y, M, R, &m0u, dm);
     const int d = s->n + 1;
     const double f = 2 / (s->e * s->el); /* the scaling of (13) */
     for (int i = 1; i < d; i++) {
