@@ -85,9 +85,11 @@ void sv_gyro_forced(const sv_solution *s, const sv_after *A, double x[4])
    shift = mean state - (psi0* + A13*, A23* of (53)). */
 int sv_improved_after_pass(const sv_solution *s, const double fr[4], sv_after *A, sv_error *err)
 {
-    if (sv_after_from_state(s, fr, 1, A, err))
-        return -1;
     const sv_slowform *F = &s->sf;
+    /* with the torus only the constants of (53) of this first reading are
+       used (the second starts afresh): no phase averages for it */
+    if (sv_after_from_state(s, fr, !F->torus_ok, A, err))
+        return -1;
     if (!F->torus_ok)
         return 0;
     const double shift[2] = {F->torus_center[0] - (A->lin.psi0 + A->A13), F->torus_center[1] - A->A23};
