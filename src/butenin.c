@@ -175,17 +175,23 @@ typedef struct {
  * Butenin's velocity form (A' and gamma' frozen: the derivatives of the
  * free modes with the linear omega_p, omega_v of L); else the full
  * derivatives. */
-static void form_eval_sc(const closed_form *F, double th, int velocity, const double sn[2], const double cs[2], lin_state *x)
+/* the phase of free mode k at theta */
+static double form_phase(const closed_form *F, int k, double th)
+{
+    return F->m[k].w * th + F->m[k].g;
+}
+
+static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
 {
     const sv_linear *L = F->L;
     double P[2], dP[2], ddP[2];
     for (int k = 0; k < 2; k++) {
         const mode_term *m = &F->m[k];
-        double A = m->dA * th + m->A;
+        double A = m->dA * th + m->A, tau = form_phase(F, k, th), sn = sin(tau), cs = cos(tau);
         double w = velocity ? (k ? L->omega_v : L->omega_p) : m->w;
-        P[k] = A * sn[k];
-        dP[k] = velocity ? A * w * cs[k] : m->dA * sn[k] + A * w * cs[k];
-        ddP[k] = velocity ? -(A * w * w * sn[k]) : 2 * m->dA * w * cs[k] - A * w * w * sn[k];
+        P[k] = A * sn;
+        dP[k] = velocity ? A * w * cs : m->dA * sn + A * w * cs;
+        ddP[k] = velocity ? -(A * w * w * sn) : 2 * m->dA * w * cs - A * w * w * sn;
     }
     x->p = F->c_psi + P[0] + L->alpha_p * P[1];
     x->dp = dP[0] + L->alpha_p * dP[1];
@@ -201,23 +207,6 @@ static void form_eval_sc(const closed_form *F, double th, int velocity, const do
         x->p += f->A1 * sn;  x->dp += f->A1 * w * cs;  x->ddp -= f->A1 * w * w * sn;
         x->u += f->A2 * sn;  x->du += f->A2 * w * cs;  x->ddu -= f->A2 * w * w * sn;
     }
-}
-
-/* the phase of free mode k at theta */
-static double form_phase(const closed_form *F, int k, double th)
-{
-    return F->m[k].w * th + F->m[k].g;
-}
-
-static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
-{
-    double sn[2], cs[2];
-    for (int k = 0; k < 2; k++) {
-        const double tau = form_phase(F, k, th);
-        sn[k] = sin(tau);
-        cs[k] = cos(tau);
-    }
-    form_eval_sc(F, th, velocity, sn, cs, x);
 }
 
 /* During the slew: (51) (corrected = 1) or (40) (corrected = 0), psi~ (c_psi
@@ -403,7 +392,7 @@ void sv_rates(const sv_linear *L, const double F[4], const double G[4], double A
    computed once per phase average (the same expressions as per node) */
 typedef struct {
     closed_form F;            /* (52) at theta = 0, the phases set per node */
-    double A[2], Aw[2], Aww[2]; /* form_eval_sc's A, A w, A w w of each free mode (velocity form, theta = 0) */
+    double A[2], Aw[2], Aww[2]; /* form_eval's A, A w, A w w of each free mode (velocity form, theta = 0) */
     double V3, U3, W2x, kfs;  /* 3V, 3U, 2W, k el b1 sin(alpha_f) of (38) */
     double S23, W22, kbs;     /* 3 S2, 2 W2, kb sin(alpha_f) of (39) */
 } fg_after_ctx;
@@ -442,8 +431,9 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
    with m[].g = t1, t2 at theta = 0) */
 static void fg_after(const fg_after_ctx *C, const double sn[2], const double cs[2], double *f, double *g)
 {
-    /* form_eval_sc(&C->F, 0.0, 1, sn, cs, &x) with its phase-free products
-       taken from C (no forcing: C->F.f is NULL; u'' not used) */
+    /* form_eval(&C->F, 0.0, 1, &x) with the sin, cos of its phases given and
+       its phase-free products taken from C (no forcing: C->F.f is NULL; u''
+       not used) */
     const sv_linear *L = C->F.L;
     double P[2], dP[2], ddP[2];
     for (int k = 0; k < 2; k++) {
