@@ -574,6 +574,19 @@ static void print_warnings(const opts *o, const sv_solution *s)
         fprintf(stderr, "slewvop: warning: %s: %s\n", file, w[i]);
 }
 
+/* the same, into warn (NULL: stderr as above) */
+static void held_warnings(const opts *o, const sv_solution *s, sv_buf *warn)
+{
+    if (!warn) {
+        print_warnings(o, s);
+        return;
+    }
+    char w[8][256];
+    int n = sv_validity_warnings_on(s, o->model, w, 8);
+    for (int i = 0; i < n; i++)
+        sv_buf_printf(warn, "slewvop: warning: %s: %s\n", o->pos[0], w[i]);
+}
+
 /* Read the case and solve; on failure prints the message and returns 1. */
 static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
 {
@@ -732,16 +745,16 @@ static int cmd_check(opts *o)
 
 /* ---- compare, trace ---- */
 
-/* compare of the case file o->pos[0], its output appended to b; 1 after the
-   error message */
-static int compare_one(opts *o, sv_buf *b)
+/* compare of the case file o->pos[0], its output appended to b, its
+   warnings to warn (NULL: stderr); 1 after the error message */
+static int compare_one(opts *o, sv_buf *b, sv_buf *warn)
 {
     sv_case c;
     static sv_solution s;
     memset(&s, 0, sizeof s); /* each case file from the state of the first (a zero static) */
     if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o, &s);
+    held_warnings(o, &s, warn);
     double end;
     if (resolve_end(o, &c, &end))
         return 1;
@@ -749,10 +762,16 @@ static int compare_one(opts *o, sv_buf *b)
     long need = sv_compare_points(&s, end, 2);
     if (!o->points)
         o->points = need > 2001 ? need : 2001;
-    else if (o->points < need)
-        fprintf(stderr, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per period of the "
-                        "fastest component (omega = %.6g); %ld would resolve it\n",
-                o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end), need);
+    else if (o->points < need) {
+        char line[400];
+        snprintf(line, sizeof line, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per "
+                                    "period of the fastest component (omega = %.6g); %ld would resolve it\n",
+                 o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end), need);
+        if (warn)
+            sv_buf_puts(warn, line);
+        else
+            fputs(line, stderr);
+    }
     sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = 0, .model = o->model};
     sv_comparison cmp;
     sv_error e;
@@ -766,36 +785,62 @@ static int compare_one(opts *o, sv_buf *b)
     return 0;
 }
 
+/* one case file, as compare always was: warnings as they come */
+static int finish_compare(opts *o)
+{
+    sv_buf b;
+    sv_buf_init(&b);
+    if (compare_one(o, &b, NULL)) {
+        sv_buf_free(&b);
+        return 1;
+    }
+    return finish(o, &b);
+}
+
 /* compare A.ini [B.ini ...]: one case file as it always was; several (JSON
    only) each as if alone -- its own default --points, its warnings naming it
    on stderr -- their objects in one JSON array, in order.  An error in any of
-   them is its one line, exit 1 and no output.  One process for many small
-   compares (the report's random spacecraft: a process start is ~3 ms of a
-   7 ms compare). */
+   them is its one line, exit 1 and no output: every file is read before
+   any is solved, and the warnings are held until all have succeeded.  One
+   process for many small compares (the report's random spacecraft: a
+   process start is ~3 ms of a 7 ms compare). */
 static int cmd_compare(opts *o)
 {
     if (pick_format(o))
         return 1;
     if (o->nmore && strcmp(o->format, "json") != 0)
         return usage(o, "unexpected argument '%s' (several case files need --format json: one JSON array)", o->more[0]);
+    if (!o->nmore)
+        return finish_compare(o);
     const char *first = o->pos[0];
     const long points = o->points;
-    sv_buf b;
+    for (int i = 0; i <= o->nmore; i++) { /* bad input first, before any work */
+        sv_case c;
+        o->pos[0] = i ? o->more[i - 1] : first;
+        if (read_case(o, &c))
+            return 1;
+    }
+    sv_buf b, warn;
     sv_buf_init(&b);
-    if (o->nmore)
-        sv_buf_puts(&b, "[\n");
+    sv_buf_init(&warn);
+    sv_buf_puts(&b, "[\n");
     for (int i = 0; i <= o->nmore; i++) {
         o->pos[0] = i ? o->more[i - 1] : first;
         o->points = points; /* not given: each file its own default */
         if (i)
             sv_buf_puts(&b, ",\n");
-        if (compare_one(o, &b)) {
+        if (compare_one(o, &b, &warn)) {
             sv_buf_free(&b);
+            sv_buf_free(&warn);
             return 1;
         }
     }
-    if (o->nmore)
-        sv_buf_puts(&b, "]\n");
+    sv_buf_puts(&b, "]\n");
+    if (warn.len)
+        fwrite(warn.data, 1, warn.len, stderr);
+    if (warn.oom)
+        fputs("slewvop: warning: out of memory for the warnings: some are missing\n", stderr);
+    sv_buf_free(&warn);
     return finish(o, &b);
 }
 

@@ -379,7 +379,7 @@ const sv_help sv_helps[] = {
      help_analytic},
     {"check", "check CASE.ini PRINTED  the paper's printed numbers against ours",
      help_check},
-    {"compare", "compare CASE.ini     accuracy of the closed form against the numerics",
+    {"compare", "compare CASE.ini...  accuracy of the closed form against the numerics (several: --format json)",
      help_compare},
     {"budget", "budget CASE.ini      the error budget of the closed form (hand-over, averaging)",
      help_budget},

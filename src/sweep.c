@@ -165,15 +165,10 @@ static void judge(const sv_solution *s, sv_eom_kind eqs, const sv_comparison *cm
         strcpy(r->codes, "-");
 }
 
-/* --random: is the verdict of a comparison clear by the factor
-   SV_RANDOM_MARGIN (sweep.h)?  The same tests as sv_closed_form_bad, with
-   the threshold raised and lowered. */
-static int verdict_clear(const sv_comparison *cmp)
+int sv_sweep_verdict_clear(const sv_comparison *cmp)
 {
-    const double hi = SV_BAD_FRACTION * SV_RANDOM_MARGIN, lo = SV_BAD_FRACTION / SV_RANDOM_MARGIN;
-    if (cmp->psi.max > hi * cmp->psi.amplitude || cmp->u.max > hi * cmp->u.amplitude)
-        return 1;
-    return !(cmp->psi.max > lo * cmp->psi.amplitude) && !(cmp->u.max > lo * cmp->u.amplitude);
+    return sv_closed_form_bad_by(cmp, SV_BAD_FRACTION * SV_RANDOM_MARGIN) ||
+           !sv_closed_form_bad_by(cmp, SV_BAD_FRACTION / SV_RANDOM_MARGIN);
 }
 
 /* the comparison of one point; a random spacecraft that needs more than
@@ -185,7 +180,7 @@ static int compare_point(const sweep_ctx *x, const sv_solution *s, const sv_inte
     const long n = points_for(x, s, end, r);
     const int keep = x->random ? SV_COMPARE_NO_LINEAR : 0;
     if (x->random && !x->points && n > SV_RANDOM_FIRST_POINTS &&
-        sv_compare(s, io, end, SV_RANDOM_FIRST_POINTS, keep, cmp, e) == 0 && verdict_clear(cmp))
+        sv_compare(s, io, end, SV_RANDOM_FIRST_POINTS, keep, cmp, e) == 0 && sv_sweep_verdict_clear(cmp))
         return 0;
     return sv_compare(s, io, end, (size_t)n, keep, cmp, e);
 }

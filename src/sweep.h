@@ -21,6 +21,7 @@
 #include "error.h"
 #include "output.h"
 #include "butenin.h"
+#include "compare.h"
 #include "params.h"
 
 #define SV_SWEEP_POINTS 401
@@ -79,5 +80,10 @@ int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts 
 #define SV_RANDOM_MAX_POINTS 200000
 #define SV_RANDOM_FIRST_POINTS 20000
 #define SV_RANDOM_MARGIN 1.5
+
+/* Is the verdict of cmp clear by the factor SV_RANDOM_MARGIN (above)? bad
+   at SV_BAD_FRACTION x SV_RANDOM_MARGIN, or good at SV_BAD_FRACTION /
+   SV_RANDOM_MARGIN (sv_closed_form_bad_by, validity.h). */
+int sv_sweep_verdict_clear(const sv_comparison *cmp);
 
 #endif

@@ -368,7 +368,12 @@ int sv_validity_warnings_on(const sv_solution *s, sv_eom_kind eqs, char out[][25
     return n;
 }
 
+int sv_closed_form_bad_by(const sv_comparison *cmp, double f)
+{
+    return cmp->psi.max > f * cmp->psi.amplitude || cmp->u.max > f * cmp->u.amplitude;
+}
+
 int sv_closed_form_bad(const sv_comparison *cmp)
 {
-    return cmp->psi.max > SV_BAD_FRACTION * cmp->psi.amplitude || cmp->u.max > SV_BAD_FRACTION * cmp->u.amplitude;
+    return sv_closed_form_bad_by(cmp, SV_BAD_FRACTION);
 }

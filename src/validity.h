@@ -114,7 +114,8 @@ int sv_validity_warnings(const sv_solution *s, char out[][256], int max);
 int sv_validity_warnings_on(const sv_solution *s, sv_eom_kind eqs, char out[][256], int max);
 
 /* The measured rule's verdict: error above SV_BAD_FRACTION of the response
-   in psi or in u. */
+   in psi or in u; _by: above the fraction f instead. */
 int sv_closed_form_bad(const sv_comparison *cmp);
+int sv_closed_form_bad_by(const sv_comparison *cmp, double f);
 
 #endif

@@ -7,7 +7,7 @@
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 9
+plan 11
 PY=$(command -v python3 || echo /usr/bin/python3)
 sed 's/^r_v = .*/r_v = 5000/' cases/case1.ini > "$T/stiff.ini"
 # Case 1; a stiff beam (more than 2001 points by default); the slow form's
@@ -53,6 +53,10 @@ expect_error "compare of 2 case files, text format: refused before any work" \
     "compare: unexpected argument 'cases/case2.ini' (several case files need --format json" compare cases/case1.ini cases/case2.ini
 expect_error "compare of 2 case files, the second missing: its error, nothing written" \
     "$T/nope.ini: cannot open" compare cases/case1.ini "$T/nope.ini" --format json
+expect_error "compare of 2 case files, a warned one first and the second missing: one line (read before any is solved)" \
+    "$T/nope.ini: cannot open" compare tests/data/slow_fallback.ini "$T/nope.ini" --format json
+expect_error "compare of 2 case files, a warned one first and the second degenerate: one line (warnings held until all succeed)" \
+    "tests/data/slow_modes.ini: omega_p^2" compare tests/data/slow_fallback.ini tests/data/slow_modes.ini --format json
 cp cases/case2.ini "$T/in.ini"
 "$S" compare cases/case1.ini "$T/in.ini" --format json -o "$T/in.ini" > "$T/so" 2> "$T/se"; rc=$?
 [ $rc -ne 0 ] && [ ! -s "$T/so" ] && cmp -s "$T/in.ini" cases/case2.ini && grep -q "is the input file" "$T/se" \

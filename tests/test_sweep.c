@@ -8,7 +8,9 @@
  * and its verdict (bad) that of the full count.  Run on the first 24
  * spacecraft of seed 11 with the paper's form (paper model) and the corrected
  * form (derived model): between them, spacecraft whose verdict stands on the
- * fewer samples and ones compared again (the test requires both). */
+ * fewer samples and ones compared again (the test requires both).  First,
+ * the rule itself (sv_sweep_verdict_clear) on made-up comparisons, each bound
+ * of each branch on psi and on u, against the numbers sweep.h states. */
 #include "butenin.h"
 #include "caseini.h"
 #include "check.h"
@@ -82,11 +84,14 @@ static int run(const sv_case *base, sv_eom_kind model, sv_form form, heavy *h, i
         sv_random_case(SEED, idx, SV_RAD_PAPER, &c);
         c.consts = base->consts;
         sv_solution *s = malloc(sizeof *s);
-        if (!s)
+        if (!s) {
+            sv_buf_free(&b);
             return -1;
+        }
         sv_solve_opts o = {.state = SV_STATE_VELOCITY, .form = form, .model = model};
         if (sv_solve_form(&c, &o, s, &e)) {
             free(s);
+            sv_buf_free(&b);
             return -1;
         }
         const double end = c.dtheta + M_PI / 6;
@@ -99,6 +104,7 @@ static int run(const sv_case *base, sv_eom_kind model, sv_form form, heavy *h, i
         }
         if (nh == maxh) {
             free(s);
+            sv_buf_free(&b);
             return -1;
         }
         sv_integ_opts io = {.stepper = "rk8pd", .tol = 1e-10, .max_steps = SV_RANDOM_MAX_STEPS, .model = model};
@@ -106,6 +112,7 @@ static int run(const sv_case *base, sv_eom_kind model, sv_form form, heavy *h, i
         if (sv_compare(s, &io, end, SV_RANDOM_FIRST_POINTS, SV_COMPARE_NO_LINEAR, &first, &e) ||
             sv_compare(s, &io, end, (size_t)n, SV_COMPARE_NO_LINEAR, &full, &e)) {
             free(s);
+            sv_buf_free(&b);
             return -1;
         }
         heavy *x = &h[nh++];
@@ -122,6 +129,33 @@ static int run(const sv_case *base, sv_eom_kind model, sv_form form, heavy *h, i
     }
     sv_buf_free(&b);
     return nh;
+}
+
+/* sv_sweep_verdict_clear on made-up comparisons: error / response ratios of
+   psi and u against the rule of sweep.h (bad above 0.2 x 1.5 = 0.3 in
+   either, good below 0.2 / 1.5 = 0.1333 in both), each branch on each
+   coordinate just inside and just outside its bound */
+static const struct { double psi, u; int clear; } made_up[] = {
+    {0.31, 0.01, 1}, {0.29, 0.01, 0}, {0.01, 0.31, 1}, {0.01, 0.29, 0}, /* bad by the margin, psi or u */
+    {0.13, 0.01, 1}, {0.14, 0.01, 0}, {0.01, 0.13, 1}, {0.01, 0.14, 0}, /* good by the margin: both */
+    {0.13, 0.13, 1}, {0.31, 0.14, 1}, {0.2, 0.2, 0},  {0.0, 0.0, 1},
+};
+#define NMADE (int)(sizeof made_up / sizeof made_up[0])
+
+static void made_up_checks(void)
+{
+    for (int i = 0; i < NMADE; i++) {
+        sv_comparison c;
+        memset(&c, 0, sizeof c);
+        c.psi.amplitude = 2.0;
+        c.u.amplitude = 0.5;
+        c.psi.max = made_up[i].psi * c.psi.amplitude;
+        c.u.max = made_up[i].u * c.u.amplitude;
+        char name[120];
+        snprintf(name, sizeof name, "sv_sweep_verdict_clear: psi %.2f, u %.2f of the response", made_up[i].psi,
+                 made_up[i].u);
+        check_int(name, sv_sweep_verdict_clear(&c), made_up[i].clear, "sweep.h: bad > 0.3, good < 0.1333");
+    }
 }
 
 int main(void)
@@ -141,7 +175,8 @@ int main(void)
         nh[r] = run(&base, runs[r].model, runs[r].form, h[r], MAXHEAVY);
         total += nh[r] > 0 ? nh[r] : 0;
     }
-    check_plan(2 + 2 * total + 2);
+    check_plan(NMADE + 2 + 2 * total + 2);
+    made_up_checks();
     long kept = 0, again = 0;
     for (int r = 0; r < 2; r++) {
         char name[160];
