@@ -171,27 +171,27 @@ typedef struct {
     const sv_forcing *f;    /* SV_NFORCE forced terms, or NULL */
 } closed_form;
 
-/* The closed form and its theta-derivatives at theta.  velocity = 1:
- * Butenin's velocity form (A' and gamma' frozen: the derivatives of the
- * free modes with the linear omega_p, omega_v of L); else the full
- * derivatives. */
 /* the phase of free mode k at theta */
 static double form_phase(const closed_form *F, int k, double th)
 {
     return F->m[k].w * th + F->m[k].g;
 }
 
-static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
+/* form_eval with the sine and cosine of each free mode's phase given
+   (sn[k], cs[k] of form_phase(F, k, th)): the one place the closed form is
+   put together; form_eval and the phase averages' f*, g* call it. */
+static void form_eval_sc(const closed_form *F, double th, int velocity, const double sn[2], const double cs[2],
+                         lin_state *x)
 {
     const sv_linear *L = F->L;
     double P[2], dP[2], ddP[2];
     for (int k = 0; k < 2; k++) {
         const mode_term *m = &F->m[k];
-        double A = m->dA * th + m->A, tau = form_phase(F, k, th), sn = sin(tau), cs = cos(tau);
+        double A = m->dA * th + m->A;
         double w = velocity ? (k ? L->omega_v : L->omega_p) : m->w;
-        P[k] = A * sn;
-        dP[k] = velocity ? A * w * cs : m->dA * sn + A * w * cs;
-        ddP[k] = velocity ? -(A * w * w * sn) : 2 * m->dA * w * cs - A * w * w * sn;
+        P[k] = A * sn[k];
+        dP[k] = velocity ? A * w * cs[k] : m->dA * sn[k] + A * w * cs[k];
+        ddP[k] = velocity ? -(A * w * w * sn[k]) : 2 * m->dA * w * cs[k] - A * w * w * sn[k];
     }
     x->p = F->c_psi + P[0] + L->alpha_p * P[1];
     x->dp = dP[0] + L->alpha_p * dP[1];
@@ -207,6 +207,21 @@ static void form_eval(const closed_form *F, double th, int velocity, lin_state *
         x->p += f->A1 * sn;  x->dp += f->A1 * w * cs;  x->ddp -= f->A1 * w * w * sn;
         x->u += f->A2 * sn;  x->du += f->A2 * w * cs;  x->ddu -= f->A2 * w * w * sn;
     }
+}
+
+/* The closed form and its theta-derivatives at theta.  velocity = 1:
+ * Butenin's velocity form (A' and gamma' frozen: the derivatives of the
+ * free modes with the linear omega_p, omega_v of L); else the full
+ * derivatives. */
+static void form_eval(const closed_form *F, double th, int velocity, lin_state *x)
+{
+    double sn[2], cs[2];
+    for (int k = 0; k < 2; k++) {
+        const double tau = form_phase(F, k, th);
+        sn[k] = sin(tau);
+        cs[k] = cos(tau);
+    }
+    form_eval_sc(F, th, velocity, sn, cs, x);
 }
 
 /* During the slew: (51) (corrected = 1) or (40) (corrected = 0), psi~ (c_psi
@@ -392,7 +407,6 @@ void sv_rates(const sv_linear *L, const double F[4], const double G[4], double A
    computed once per phase average (the same expressions as per node) */
 typedef struct {
     closed_form F;            /* (52) at theta = 0, the phases set per node */
-    double A[2], Aw[2], Aww[2]; /* form_eval's A, A w, A w w of each free mode (velocity form, theta = 0) */
     double V3, U3, W2x, kfs;  /* 3V, 3U, 2W, k el b1 sin(alpha_f) of (38) */
     double S23, W22, kbs;     /* 3 S2, 2 W2, kb sin(alpha_f) of (39) */
 } fg_after_ctx;
@@ -407,12 +421,6 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
     /* psi~ = psi - psi0*, u of (52); the free phases t1, t2 (m[].g) per node */
     closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, 0.0}, {A->A_v, 0.0, L->omega_v, 0.0}}, NULL};
     C->F = F;
-    for (int m = 0; m < 2; m++) {
-        const double th = 0.0, w = m ? L->omega_v : L->omega_p;
-        C->A[m] = F.m[m].dA * th + F.m[m].A;
-        C->Aw[m] = C->A[m] * w;
-        C->Aww[m] = C->Aw[m] * w;
-    }
     double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
     double V = k * el * b1 * s1 + e * el * el * e4 * sA;
     double U = k * el * b1 * c1 + e * el * el * e4 * cA;
@@ -431,22 +439,10 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
    with m[].g = t1, t2 at theta = 0) */
 static void fg_after(const fg_after_ctx *C, const double sn[2], const double cs[2], double *f, double *g)
 {
-    /* form_eval(&C->F, 0.0, 1, &x) with the sin, cos of its phases given and
-       its phase-free products taken from C (no forcing: C->F.f is NULL; u''
-       not used) */
-    const sv_linear *L = C->F.L;
-    double P[2], dP[2], ddP[2];
-    for (int k = 0; k < 2; k++) {
-        P[k] = C->A[k] * sn[k];
-        dP[k] = C->Aw[k] * cs[k];
-        ddP[k] = -(C->Aww[k] * sn[k]);
-    }
+    /* form_eval(&C->F, 0.0, 1, &x) with the sin, cos of its phases given
+       (no forcing: C->F.f is NULL; u'' not used) */
     lin_state x;
-    x.p = C->F.c_psi + P[0] + L->alpha_p * P[1];
-    x.dp = dP[0] + L->alpha_p * dP[1];
-    x.ddp = ddP[0] + L->alpha_p * ddP[1];
-    x.u = C->F.c_u + L->alpha_v * P[0] + P[1];
-    x.du = L->alpha_v * dP[0] + dP[1];
+    form_eval_sc(&C->F, 0.0, 1, sn, cs, &x);
     /* (38) */
     *f = C->V3 * x.p * x.u + C->U3 * x.p * x.p * x.u + C->W2x * x.p * x.p * x.p
        + C->kfs * (x.du + x.dp * x.du + x.ddp * x.u);
@@ -471,8 +467,9 @@ static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
     for (int i = 0; i < NG; i++)
         gsl_integration_glfixed_point(0, 2 * M_PI, (size_t)i, &x[i], &w[i], tab);
     gsl_integration_glfixed_table_free(tab);
-    /* sin, cos of each node, and of each free mode's phase there (at theta
-       = 0 it is the node itself; computed as form_eval does) */
+    /* sin, cos of each node, and of each free mode's phase there, computed
+       as form_eval does (at theta = 0 the phase w 0 + x[i] is x[i] itself:
+       the same call as sx[i], cx[i]) */
     fg_after_ctx C;
     fg_after_init(s, A, &C);
     double sx[NG], cx[NG], sp[2][NG], cp[2][NG];
@@ -483,8 +480,8 @@ static int phase_averages_FG(const sv_solution *s, sv_after *A, sv_error *err)
             closed_form F = C.F;
             F.m[k].g = x[i];
             const double tau = form_phase(&F, k, 0.0);
-            sp[k][i] = tau == x[i] && x[i] != 0 ? sx[i] : sin(tau);
-            cp[k][i] = tau == x[i] && x[i] != 0 ? cx[i] : cos(tau);
+            sp[k][i] = sin(tau);
+            cp[k][i] = cos(tau);
         }
     }
     for (int j = 0; j < NG; j++) {
