@@ -1,12 +1,16 @@
 /* improved_torus.c -- the after-slew frequencies on the invariant torus (see improved_torus.h). */
 #define _POSIX_C_SOURCE 200809L /* pthread_once */
 #include "improved_torus.h"
+#include "improved_torus_dft.h"
 #include <complex.h>
 #include <gsl/gsl_math.h>
 #include <pthread.h>
 #include <string.h>
 
 enum { N = SV_TORUS_N };
+/* the fast sums below take four (forward, inverse's first sum) and eight
+   (inverse's second sum) indices at a time with no remainder loop */
+_Static_assert(SV_TORUS_N % 8 == 0, "improved_torus.c: the DFT loops step j2, k2 by 4 and 8 and need N % 8 == 0");
 
 /* signed wave number of index k (the Nyquist index N/2 is not used) */
 static int wave(int k)
@@ -91,8 +95,8 @@ static void forward_ref(const double x[N][N], const double complex E[N][N], doub
    +-0, and adding +-0 to a sum that starts at +0 changes nothing (round to
    nearest: such a sum is never -0, x + (-x) = +0).  Where X breaks those
    conditions or the result is not finite, inverse_ref computes it: the bytes
-   are always inverse_ref's. */
-static void inverse(const double complex X[N][N], const twiddle_table *T, double x[N][N])
+   are always inverse_ref's.  Returns 1 when inverse_ref computed x, else 0. */
+static int inverse(const double complex X[N][N], const twiddle_table *T, double x[N][N])
 {
     double tr[N][N], ti[N][N]; /* t[k1][j2] */
     int ok = 1, row[N];        /* row[k1]: X[k1] not all zero */
@@ -102,7 +106,7 @@ static void inverse(const double complex X[N][N], const twiddle_table *T, double
     }
     if (!ok) {
         inverse_ref(X, T->E, x);
-        return;
+        return 1;
     }
     for (int k1 = 0; k1 < N; k1++) {
         int nz = 0;
@@ -153,16 +157,19 @@ static void inverse(const double complex X[N][N], const twiddle_table *T, double
             for (int l = 0; l < 8; l++)
                 ok &= isfinite(o[l]);
         }
-    if (!ok)
+    if (!ok) {
         inverse_ref(X, T->E, x);
+        return 1;
+    }
+    return 0;
 }
 
 /* X[k1][k2] = N^-2 sum_j x[j1][j2] conj(E[k1][j1] E[k2][j2]) for k1, k2 other
    than N/2 (the entries at N/2 are not used: set to 0).  Each sum is
    forward_ref's, its terms in its order, the products written out as in
    inverse (x real: x conj(E) = x Re E + i x (-Im E), no library call); a
-   result that is not finite: forward_ref's. */
-static void forward(const double x[N][N], const twiddle_table *T, double complex X[N][N])
+   result that is not finite: forward_ref's (returns 1, else 0). */
+static int forward(const double x[N][N], const twiddle_table *T, double complex X[N][N])
 {
     double tr[N][N], ti[N][N]; /* t[j1][k2] */
     for (int j1 = 0; j1 < N; j1++)
@@ -213,8 +220,30 @@ static void forward(const double x[N][N], const twiddle_table *T, double complex
                 X[k1][k2 + l] = CMPLX(re, im);
             }
         }
-    if (!ok)
+    if (!ok) {
         forward_ref(x, T->E, X);
+        return 1;
+    }
+    return 0;
+}
+
+/* improved_torus_dft.h: the sums above, for tests/test_torus.c */
+int sv_torus_dft_inverse(const double complex X[SV_TORUS_N][SV_TORUS_N], double x[SV_TORUS_N][SV_TORUS_N], int ref)
+{
+    pthread_once(&twiddle_once, twiddles);
+    if (!ref)
+        return inverse(X, &twiddle, x);
+    inverse_ref(X, twiddle.E, x);
+    return 1;
+}
+
+int sv_torus_dft_forward(const double x[SV_TORUS_N][SV_TORUS_N], double complex X[SV_TORUS_N][SV_TORUS_N], int ref)
+{
+    pthread_once(&twiddle_once, twiddles);
+    if (!ref)
+        return forward(x, &twiddle, X);
+    forward_ref(x, twiddle.E, X);
+    return 1;
 }
 
 int sv_torus_frequencies(const sv_exact *x, const sv_case *c, double psi_guess, const double A[2], double Omega[2],

@@ -1,0 +1,25 @@
+/* improved_torus_dft.h -- the two discrete Fourier sums of the torus
+ * iteration (improved_torus.c), exposed for tests/test_torus.c only (the
+ * library itself calls them inside sv_torus_frequencies).
+ *
+ * With N = SV_TORUS_N, E[k][j] = exp(i 2 pi wave(k) j / N) (wave(k) = k for
+ * k < N/2, k - N above; E of the Nyquist index N/2 is 0):
+ *   inverse: x[j1][j2] = Re sum_k X[k1][k2] E[k1][j1] E[k2][j2],
+ *   forward: X[k1][k2] = N^-2 sum_j x[j1][j2] conj(E[k1][j1] E[k2][j2]).
+ * ref = 1: the reference sums (complex arithmetic as written); returns 1.
+ * ref = 0: the fast sums sv_torus_frequencies uses, whose bytes are the
+ * reference's (the same terms in the same order): inverse wherever X is
+ * zero in row N/2, finite in column N/2 and the result finite, forward
+ * everywhere except row and column N/2, which it sets to +0 (the torus never
+ * reads them); elsewhere the reference computes the result.  Returns 1 when
+ * it fell back on the reference, 0 when not. */
+#ifndef SV_IMPROVED_TORUS_DFT_H
+#define SV_IMPROVED_TORUS_DFT_H
+
+#include "improved_torus.h"
+#include <complex.h>
+
+int sv_torus_dft_inverse(const double complex X[SV_TORUS_N][SV_TORUS_N], double x[SV_TORUS_N][SV_TORUS_N], int ref);
+int sv_torus_dft_forward(const double x[SV_TORUS_N][SV_TORUS_N], double complex X[SV_TORUS_N][SV_TORUS_N], int ref);
+
+#endif
