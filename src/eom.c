@@ -32,7 +32,7 @@ void sv_eom_slew_parts(const sv_model *m, double a, double da, double dda,
     const double psi = y[0], dpsi = y[1], u = y[2], du = y[3];
     /* at alpha_f (the after-slew equations: the torus grid evaluates them
        thousands of times) the values sv_model_init computed of it */
-    const int at_f = a == m->af && signbit(a) == signbit(m->af);
+    const int at_f = sv_same_angle(a, m->af);
     const double s = at_f ? m->s_af : sin(a), co = at_f ? m->c_af : cos(a);
     const double s2 = at_f ? m->s2_af : sin(2 * a), c2 = at_f ? m->c2_af : cos(2 * a);
     const double S2p = sin(2 * psi), C2p = cos(2 * psi);

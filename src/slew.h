@@ -14,6 +14,15 @@
 #define SV_SLEW_H
 
 #include "params.h"
+#include <math.h>
+
+/* a is the angle b, the sign of zero included (sin(-0) = -0): the sine and
+   cosine computed once of b are then those of a, byte for byte.  The models
+   at alpha_f take theirs this way (eom.c, stated.c). */
+static inline int sv_same_angle(double a, double b)
+{
+    return a == b && signbit(a) == signbit(b);
+}
 
 typedef struct {
     double a, da, dda; /* alpha, alpha', alpha'' */

@@ -272,7 +272,7 @@ void sv_stated_parts(const sv_stated *s, double a, double da, double dda, const 
     double m0u, dm[SV_MODES_MAX];
     /* at alpha_f (the torus grid: thousands of calls) the values
        sv_stated_init computed of it (the same sign of zero: sin(-0) = -0) */
-    const int at_f = a == s->af && signbit(a) == signbit(s->af);
+    const int at_f = sv_same_angle(a, s->af);
     raw_parts(s, a, at_f ? s->co_f : cos(a), at_f ? s->s_f : sin(a), da, dda, y, M, R, &m0u, dm);
     const int d = s->n + 1;
     const double f = 2 / (s->e * s->el); /* the scaling of (13) */
@@ -359,7 +359,8 @@ static int solve(const sv_stated *s, double co, double m0u, const double *dm, do
 int sv_stated_acc(const sv_stated *s, double a, double da, double dda, const double *y, double *acc)
 {
     double M[(SV_MODES_MAX + 1) * (SV_MODES_MAX + 1)], R[SV_MODES_MAX + 1], m0u, dm[SV_MODES_MAX];
-    const double co = a == s->af ? s->co_f : cos(a), si = a == s->af ? s->s_f : sin(a);
+    const int at_f = sv_same_angle(a, s->af); /* as sv_stated_parts */
+    const double co = at_f ? s->co_f : cos(a), si = at_f ? s->s_f : sin(a);
     raw_parts(s, a, co, si, da, dda, y, M, R, &m0u, dm);
     return solve(s, co, m0u, dm, M, R, acc);
 }
