@@ -191,7 +191,7 @@ static void gl_rule_init(void)
 {
     gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc(NGL);
     if (!tab)
-        return; /* gl_rule.ok = 0: out of memory */
+        return; /* gl_rule.ok = 0: out of memory, for the rest of the process (slowfreq.h) */
     double *xg = gl_rule.xg, *wg = gl_rule.wg;
     for (int i = 0; i < NGL; i++)
         gsl_integration_glfixed_point(0, 1, (size_t)i, &xg[i], &wg[i], tab);

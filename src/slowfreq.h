@@ -39,7 +39,10 @@
  * Returns 0, or -1 with err (out of memory, no equilibrium, a non-oscillatory
  * mode, a singular matching system, a hand-over fixed point that does not
  * settle, a non-finite coefficient; sv_improve turns all but out of memory
- * into the fallback to (51)). */
+ * into the fallback to (51)).  The 20-point Gauss-Legendre rule and its
+ * integration matrix are set up once per process (pthread_once, on the first
+ * call): when that set-up runs out of memory (GSL's table), it is not tried
+ * again, and every later call in the process fails with "out of memory". */
 #ifndef SV_SLOWFREQ_H
 #define SV_SLOWFREQ_H
 
