@@ -563,35 +563,39 @@ static int read_case(const opts *o, sv_case *c)
     return 0;
 }
 
+/* a warning line: on stderr as it comes, or into held (NULL: stderr), for
+   compare's several case files, which print theirs once all succeeded */
+static void cli_warn(sv_buf *held, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+static void cli_warn(sv_buf *held, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (held)
+        sv_buf_vprintf(held, fmt, ap);
+    else
+        vfprintf(stderr, fmt, ap);
+    va_end(ap);
+}
+
 /* the warnings of the closed form against the equations of --model (full:
-   the derived closed form against the full model's equations) */
-static void print_warnings(const opts *o, const sv_solution *s)
+   the derived closed form against the full model's equations), through
+   cli_warn */
+static void print_warnings(const opts *o, const sv_solution *s, sv_buf *held)
 {
-    const char *file = o->pos[0];
     char w[8][256];
     int n = sv_validity_warnings_on(s, o->model, w, 8);
     for (int i = 0; i < n; i++)
-        fprintf(stderr, "slewvop: warning: %s: %s\n", file, w[i]);
+        cli_warn(held, "slewvop: warning: %s: %s\n", o->pos[0], w[i]);
 }
 
-/* the same, into warn (NULL: stderr as above) */
-static void held_warnings(const opts *o, const sv_solution *s, sv_buf *warn)
+/* Solve the case read from o->pos[0]; on failure prints the message and
+   returns 1. */
+static int solve_case(const opts *o, const sv_case *c, sv_solution *s)
 {
-    if (!warn) {
-        print_warnings(o, s);
-        return;
-    }
-    char w[8][256];
-    int n = sv_validity_warnings_on(s, o->model, w, 8);
-    for (int i = 0; i < n; i++)
-        sv_buf_printf(warn, "slewvop: warning: %s: %s\n", o->pos[0], w[i]);
-}
-
-/* Read the case and solve; on failure prints the message and returns 1. */
-static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
-{
-    if (read_case(o, c))
-        return 1;
     sv_error e;
     /* compare --model full holds the derived closed form against the full numerics */
     sv_solve_opts so = {.state = o->start, .model = sv_eom_kind_no_closed_form(o->model) ? SV_EOM_DERIVED : o->model,
@@ -599,6 +603,12 @@ static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
     if (sv_solve_form(c, &so, s, &e))
         return report(o->pos[0], &e);
     return 0;
+}
+
+/* Read the case and solve; on failure prints the message and returns 1. */
+static int load_and_solve(const opts *o, sv_case *c, sv_solution *s)
+{
+    return read_case(o, c) || solve_case(o, c, s);
 }
 
 /* ---- integrate ---- */
@@ -649,7 +659,7 @@ static int cmd_solve(opts *o)
     static sv_solution s;
     if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o, &s);
+    print_warnings(o, &s, NULL);
     sv_buf b;
     sv_buf_init(&b);
     if (strcmp(o->format, "json") == 0)
@@ -669,7 +679,7 @@ static int cmd_analytic(opts *o)
     static sv_solution s;
     if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o, &s); /* as solve: the closed form that analytic evaluates */
+    print_warnings(o, &s, NULL); /* as solve: the closed form that analytic evaluates */
     double end;
     if (resolve_end(o, &c, &end))
         return 1;
@@ -745,33 +755,26 @@ static int cmd_check(opts *o)
 
 /* ---- compare, trace ---- */
 
-/* compare of the case file o->pos[0], its output appended to b, its
-   warnings to warn (NULL: stderr); 1 after the error message */
-static int compare_one(opts *o, sv_buf *b, sv_buf *warn)
+/* compare of the case c read from o->pos[0], its output appended to b, its
+   warnings through cli_warn(held); 1 after the error message */
+static int compare_one(opts *o, const sv_case *c, sv_buf *b, sv_buf *held)
 {
-    sv_case c;
     static sv_solution s;
     memset(&s, 0, sizeof s); /* each case file from the state of the first (a zero static) */
-    if (load_and_solve(o, &c, &s))
+    if (solve_case(o, c, &s))
         return 1;
-    held_warnings(o, &s, warn);
+    print_warnings(o, &s, held);
     double end;
-    if (resolve_end(o, &c, &end))
+    if (resolve_end(o, c, &end))
         return 1;
     /* enough points for the fastest component, unless --points says otherwise */
     long need = sv_compare_points(&s, end, 2);
     if (!o->points)
         o->points = need > 2001 ? need : 2001;
-    else if (o->points < need) {
-        char line[400];
-        snprintf(line, sizeof line, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per "
-                                    "period of the fastest component (omega = %.6g); %ld would resolve it\n",
+    else if (o->points < need)
+        cli_warn(held, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per period of the "
+                       "fastest component (omega = %.6g); %ld would resolve it\n",
                  o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end), need);
-        if (warn)
-            sv_buf_puts(warn, line);
-        else
-            fputs(line, stderr);
-    }
     sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = 0, .model = o->model};
     sv_comparison cmp;
     sv_error e;
@@ -779,7 +782,7 @@ static int compare_one(opts *o, sv_buf *b, sv_buf *warn)
     if (sv_compare_handover(&s, &io, end, (size_t)o->points, f == SV_CMP_TSV, o->handover_exact, f == SV_CMP_JSON,
                             &cmp, &e))
         return report(o->pos[0], &e);
-    sv_results_compare(b, f, o->pos[0], c.title[0] ? c.title : o->pos[0], end, o->points, &cmp, c.consts.set);
+    sv_results_compare(b, f, o->pos[0], c->title[0] ? c->title : o->pos[0], end, o->points, &cmp, c->consts.set);
     if (f == SV_CMP_TSV)
         sv_comparison_free(&cmp);
     return 0;
@@ -788,9 +791,12 @@ static int compare_one(opts *o, sv_buf *b, sv_buf *warn)
 /* one case file, as compare always was: warnings as they come */
 static int finish_compare(opts *o)
 {
+    sv_case c;
+    if (read_case(o, &c))
+        return 1;
     sv_buf b;
     sv_buf_init(&b);
-    if (compare_one(o, &b, NULL)) {
+    if (compare_one(o, &c, &b, NULL)) {
         sv_buf_free(&b);
         return 1;
     }
@@ -812,29 +818,37 @@ static int cmd_compare(opts *o)
         return usage(o, "unexpected argument '%s' (several case files need --format json: one JSON array)", o->more[0]);
     if (!o->nmore)
         return finish_compare(o);
+    /* every file read first (bad input: its one line before any work) */
+    const int nfiles = o->nmore + 1;
     const char *first = o->pos[0];
-    const long points = o->points;
-    for (int i = 0; i <= o->nmore; i++) { /* bad input first, before any work */
-        sv_case c;
+    sv_case *cases = malloc((size_t)nfiles * sizeof *cases);
+    if (!cases)
+        return usage(o, "out of memory for %d case files", nfiles);
+    for (int i = 0; i < nfiles; i++) {
         o->pos[0] = i ? o->more[i - 1] : first;
-        if (read_case(o, &c))
+        if (read_case(o, &cases[i])) {
+            free(cases);
             return 1;
+        }
     }
+    const long points = o->points;
     sv_buf b, warn;
     sv_buf_init(&b);
     sv_buf_init(&warn);
     sv_buf_puts(&b, "[\n");
-    for (int i = 0; i <= o->nmore; i++) {
+    for (int i = 0; i < nfiles; i++) {
         o->pos[0] = i ? o->more[i - 1] : first;
         o->points = points; /* not given: each file its own default */
         if (i)
             sv_buf_puts(&b, ",\n");
-        if (compare_one(o, &b, &warn)) {
+        if (compare_one(o, &cases[i], &b, &warn)) {
+            free(cases);
             sv_buf_free(&b);
             sv_buf_free(&warn);
             return 1;
         }
     }
+    free(cases);
     sv_buf_puts(&b, "]\n");
     if (warn.len)
         fwrite(warn.data, 1, warn.len, stderr);
@@ -877,7 +891,7 @@ static int cmd_trace(opts *o)
     static sv_solution s;
     if (load_and_solve(o, &c, &s))
         return 1;
-    print_warnings(o, &s);
+    print_warnings(o, &s, NULL);
     sv_buf b;
     sv_buf_init(&b);
     sv_error e;

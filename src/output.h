@@ -9,6 +9,7 @@
 #define SV_OUTPUT_H
 
 #include "error.h"
+#include <stdarg.h>
 #include <stddef.h>
 
 typedef struct {
@@ -24,6 +25,8 @@ void sv_buf_printf(sv_buf *b, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* the same with a va_list (a caller's own printf-like function) */
+void sv_buf_vprintf(sv_buf *b, const char *fmt, va_list ap);
 void sv_buf_puts(sv_buf *b, const char *s);
 /* Write the buffer to path; NULL or "-": stdout.  The -o rule:
  *  - a regular file, or a path that does not exist, is replaced atomically
