@@ -3,7 +3,7 @@
  * back on the reference exactly where the fast path's assumptions fail
  * (non-finite input or result, a row N/2 of X that is not zero).
  *
- * Inputs (a fixed splitmix64 stream, so the same bytes every run): random
+ * Inputs (GSL's mt19937 from a fixed seed, so the same bytes every run): random
  * finite values over 2^+-20 with zero rows (the rows the fast inverse skips),
  * +0/-0 entries and rows of -0, subnormals, 1e300 (no overflow: a sum has at
  * most N^2 = 256 terms of |E| <= 1, 2.6e302), 1e308 (the sums overflow), NaN
@@ -17,39 +17,36 @@
  * array, which is then compared whole. */
 #include "check.h"
 #include "improved_torus_dft.h"
-#include <stdint.h>
+#include <gsl/gsl_rng.h>
 
 enum { N = SV_TORUS_N, TRIALS = 40 };
 
-static uint64_t rng_state = 0x5eed7015ULL;
-static uint64_t next_u64(void)
+static gsl_rng *rng; /* GSL's mt19937, a fixed seed (main) */
+static unsigned long pick(unsigned long n) /* uniform on 0 .. n-1 */
 {
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
+    return gsl_rng_uniform_int(rng, n);
 }
 static double unit(void) /* uniform in [-1, 1) */
 {
-    return (double)(next_u64() >> 11) * 0x1p-52 - 1.0;
+    return 2 * gsl_rng_uniform(rng) - 1;
 }
 
 /* one random entry of the kind */
 enum kind { FINITE, ZEROS, SUBNORMAL, BIG, HUGE, NAN_, INF_ };
 static double entry(enum kind k)
 {
-    const double v = ldexp(unit(), (int)(next_u64() % 41) - 20);
+    const double v = ldexp(unit(), (int)pick(41) - 20);
     switch (k) {
     case ZEROS: {
-        const uint64_t r = next_u64() % 3;
+        const unsigned long r = pick(3);
         return r == 0 ? 0.0 : r == 1 ? -0.0 : v;
     }
     case SUBNORMAL:
-        return next_u64() % 2 ? unit() * 1e-310 : v;
+        return pick(2) ? unit() * 1e-310 : v;
     case BIG:
         return unit() * 1e300;
     case HUGE:
-        return next_u64() % 2 ? copysign(1e308, unit()) : v;
+        return pick(2) ? copysign(1e308, unit()) : v;
     default:
         return v;
     }
@@ -58,15 +55,15 @@ static double entry(enum kind k)
 /* spoil one entry for NAN_ / INF_ */
 static double spoil(enum kind k)
 {
-    return k == NAN_ ? NAN : next_u64() % 2 ? INFINITY : -INFINITY;
+    return k == NAN_ ? NAN : pick(2) ? INFINITY : -INFINITY;
 }
 
 /* X: the kind everywhere, row N/2 zero (unless row_half), some rows zero */
 static void fill_X(double complex X[N][N], enum kind k, int row_half)
 {
     for (int k1 = 0; k1 < N; k1++) {
-        const int zero_row = k1 == N / 2 ? !row_half : next_u64() % 4 == 0;
-        const int neg_row = k == ZEROS && next_u64() % 2; /* a row of -0 */
+        const int zero_row = k1 == N / 2 ? !row_half : pick(4) == 0;
+        const int neg_row = k == ZEROS && pick(2); /* a row of -0 */
         for (int k2 = 0; k2 < N; k2++) {
             const double a = entry(k), b = entry(k);
             X[k1][k2] = zero_row ? (neg_row ? CMPLX(-0.0, -0.0) : 0) : CMPLX(a, b);
@@ -76,7 +73,7 @@ static void fill_X(double complex X[N][N], enum kind k, int row_half)
         for (int k2 = 0; k2 < N; k2++)
             X[N / 2][k2] = CMPLX(1e308, -1e308);
     if (k == NAN_ || k == INF_) {
-        const int k1 = (int)(next_u64() % N), k2 = (int)(next_u64() % N);
+        const int k1 = (int)pick(N), k2 = (int)pick(N);
         X[k1 == N / 2 ? 0 : k1][k2] = CMPLX(spoil(k), 1.0);
     }
 }
@@ -91,7 +88,7 @@ static void trial_inverse(const char *name, enum kind k, int row_half, int col_n
         static double fast[N][N], ref[N][N];
         fill_X(X, k, row_half);
         if (col_nan)
-            X[(int)(next_u64() % N) == N / 2 ? 1 : 3][N / 2] = CMPLX(NAN, 0);
+            X[(int)pick(N) == N / 2 ? 1 : 3][N / 2] = CMPLX(NAN, 0);
         memset(fast, 0x55, sizeof fast);
         fell += sv_torus_dft_inverse(X, fast, 0);
         sv_torus_dft_inverse(X, ref, 1);
@@ -115,7 +112,7 @@ static void trial_forward(const char *name, enum kind k, int expect_fallback, in
             for (int j2 = 0; j2 < N; j2++)
                 x[j1][j2] = entry(k);
         if (k == NAN_ || k == INF_)
-            x[next_u64() % N][next_u64() % N] = spoil(k);
+            x[pick(N)][pick(N)] = spoil(k);
         memset(fast, 0x55, sizeof fast);
         const int fb = sv_torus_dft_forward(x, fast, 0);
         fell += fb;
@@ -143,6 +140,13 @@ static void trial_forward(const char *name, enum kind k, int expect_fallback, in
 
 int main(void)
 {
+    rng = gsl_rng_alloc(gsl_rng_mt19937);
+    if (!rng) {
+        check_plan(1);
+        check_true("gsl_rng_alloc", 0, "tests/test_torus.c", "out of memory");
+        return check_done("test_torus");
+    }
+    gsl_rng_set(rng, 0x5eed7015UL);
     check_plan(10 * 2 + 7 * 2 + 1);
     trial_inverse("random finite, zero rows", FINITE, 0, 0, 0);
     trial_inverse("+0/-0 entries and -0 rows", ZEROS, 0, 0, 0);
@@ -164,5 +168,6 @@ int main(void)
     trial_forward("an infinity", INF_, 1, &half_ok);
     check_true("forward: row and column N/2 (never read) are +0, the reference's == 0", half_ok,
                "improved_torus.c forward", "in every trial without fallback");
+    gsl_rng_free(rng);
     return check_done("test_torus");
 }
