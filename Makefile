@@ -462,7 +462,31 @@ FRAGS += $(R)/tex/claimsverdicts.tex
 $(CL)/trace1.txt: cases/case1.ini $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) trace $< --explain -o $@
-$(R)/tex/claimsverdicts.tex: paper/claims.tsv scripts/claims_verdicts.py $(CLDATA) $(CL)/trace1.txt \
+# issue 30.4: the measures of Z2 (the box of the cases), K3, K5, K11 (responses from rest), S3
+# (after-slew amplitude drift), P1, P2 (the printed forms against (12)-(15)), C8c (Case 8's growth)
+$(CL)/random_box.tsv: scripts/claims_random.py $(SV)
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_random.py $(SV) 200 12 $(CL)/random_box --box > $@.tmp && mv $@.tmp $@
+$(CL)/response.tsv: scripts/claims_response.py cases/case1.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_response.py slew $(SV) $(CL)/response > $@.tmp && mv $@.tmp $@
+$(CL)/drift.tsv: scripts/claims_response.py $(CASES:%=$(R)/data/solve%.json) $(CASES:%=$(CL)/model_paper%.tsv)
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_response.py drift $(R) > $@.tmp && mv $@.tmp $@
+$(CL)/printed.tsv: scripts/claims_printed.py scripts/corrected_section.py $(PCASES:%=paper/case%.printed) \
+    $(PCASES:%=$(R)/data/case%.tsv) $(PCASES:%=$(R)/data/orbit%.tsv) $(PCASES:%=$(R)/data/solve%.json) \
+    $(foreach k,$(PCASES),$(CL)/cmp_paper_twelfth$(k).json $(CL)/cmp_paper_orbit$(k).json)
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_printed.py $(R) > $@.tmp && mv $@.tmp $@
+$(CL)/growth8.tsv: cases/case8.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) compare $< --format tsv --to orbit -o $@ 2>/dev/null
+CLMEAS := $(CL)/random_box.tsv $(CL)/response.tsv $(CL)/drift.tsv $(CL)/printed.tsv $(CL)/growth8.tsv
+FRAGS += $(R)/tex/claimsmeas.tex
+$(R)/tex/claimsmeas.tex: $(CLMEAS) $(CL)/cmp_paper_twelfth8.json $(CL)/cmp_paper_orbit8.json scripts/claims_tables.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/claims_tables.py measures $(CL) > $@.tmp && mv $@.tmp $@
+$(R)/tex/claimsverdicts.tex: paper/claims.tsv scripts/claims_verdicts.py $(CLDATA) $(CLMEAS) $(CL)/trace1.txt \
     $(R)/tex/claimsnum.tex $(R)/tex/warnrate.tex $(CASES:%=$(R)/data/solve%.json) $(PCASES:%=$(R)/data/orbit%.tsv)
 	@mkdir -p $(dir $@)
 	$(PY) scripts/claims_verdicts.py tex paper/claims.tsv $(R) > $@.tmp && mv $@.tmp $@

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""claims_random.py SLEWVOP N SEED DIR -- the improved closed form on random spacecraft.
+"""claims_random.py SLEWVOP N SEED DIR [--box] -- the improved closed form on random spacecraft.
 
 Draws N spacecraft (a fixed seed, so the same bytes every build) from ranges
 around the paper's cases -- none of them one of the 8 cases -- writes each as a
@@ -10,13 +10,24 @@ u.relative of both forms, the number of validity warnings (stderr) and a status 
 J01 = 0.1 and J02 = 0.5 as in the paper; J03 on [0.4, 0.6], where the
 triangle inequalities of a body's principal moments hold (J03 <= J01 + J02,
 J02 <= J01 + J03; it was drawn on [0.5, 0.9] before issue 16, three quarters
-of the bodies impossible).  Standard library only."""
+of the bodies impossible).
+--box: from the box of the paper's eight cases instead (claim Z2, issue 30.4):
+each value between the smallest and the largest the cases use, the values
+all cases share held (epsilon 0.02, J03 0.6): length_ratio 2-5, r_v 60-120,
+alpha0 0-60 deg, delta_alpha 30-45 deg, delta_theta 5-10 deg (Section 4:
+"delta_theta is in the interval of 5-10 deg"), psi and u 0-0.1.
+Standard library only."""
 import json, os, random, subprocess, sys
 
 RANGES = [  # key, low, high, unit
     ("epsilon", 0.005, 0.05, ""), ("length_ratio", 1.5, 6.0, ""), ("r_v", 30.0, 200.0, ""),
     ("J03", 0.4, 0.6, ""), ("alpha0", 0.0, 90.0, "deg"), ("delta_alpha", 10.0, 60.0, "deg"),
     ("delta_theta", 3.0, 15.0, "deg"), ("psi", -0.1, 0.1, "rad"), ("u", -0.1, 0.1, ""),
+]
+BOX = [  # the box of Cases 1-8 (cases/caseN.ini), the same keys and units
+    ("epsilon", 0.02, 0.02, ""), ("length_ratio", 2.0, 5.0, ""), ("r_v", 60.0, 120.0, ""),
+    ("J03", 0.6, 0.6, ""), ("alpha0", 0.0, 60.0, "deg"), ("delta_alpha", 30.0, 45.0, "deg"),
+    ("delta_theta", 5.0, 10.0, "deg"), ("psi", 0.0, 0.1, "rad"), ("u", 0.0, 0.1, ""),
 ]
 
 
@@ -66,13 +77,16 @@ def rel(run):
 
 
 def main(argv):
+    if len(argv) not in (5, 6) or (len(argv) == 6 and argv[5] != "--box"):
+        sys.exit(__doc__)
+    ranges = BOX if len(argv) == 6 else RANGES
     sv, n, seed, out = argv[1], int(argv[2]), int(argv[3]), argv[4]
     os.makedirs(out, exist_ok=True)
     rng = random.Random(seed)
     print("# " + " ".join(r[0] for r in RANGES) + " paper_psi_rel paper_u_rel improved_psi_rel improved_u_rel warnings status")
     draws, paths = [], []
     for i in range(n):
-        v = {k: lo + (hi - lo) * rng.random() for k, lo, hi, _ in RANGES}
+        v = {k: lo + (hi - lo) * rng.random() for k, lo, hi, _ in ranges}
         path = os.path.join(out, "r%03d.ini" % i)
         with open(path, "w") as f:
             f.write(case_text(v))

@@ -5,6 +5,9 @@
 Standard library only.  Subcommands (each writes LaTeX to stdout):
   budget BUDGET.json...            the error-budget table, Cases 1-8
   improved DIR                     the improved-form accuracy table: DIR/cmp_{paper,improved}_{twelfth,orbit}N.json
+  measures DIR                     \\ClaimsMeasTable (Table t:clmeas): the numbers claims K3, K5, K11
+                                   (DIR/response.tsv), P1, P2 (DIR/printed.tsv) and C8c
+                                   (DIR/growth8.tsv, DIR/cmp_paper_{twelfth,orbit}8.json) are measured on
   numbers DIR                      \\newcommand macros with every number the claims text quotes;
                                    DIR holds the files of the Makefile rules (budget, cmp_*, sweep_*,
                                    random.tsv, trunc*.tsv, model_*.tsv)
@@ -217,6 +220,58 @@ def numbers(d):
     return '\n'.join('\\newcommand{\\%s}{%s}' % (k, v) for k, v in m.items()) + '\n'
 
 
+VARIANT_TEXT = {'case1': 'Case 1', 'slew7': "Case 7's slew", 'slew8': "Case 8's slew",
+                'stiff': '$r_v=120$', 'slew8stiff': "Case 8's slew, $r_v{=}120$"}
+
+
+def measures(d):
+    """one table, three panels: (a) the responses from rest of Case 1 and its variants (claims K3, K5,
+    K11), (b) the printed forms of Cases 1-4 against (12)-(15) (P1, P2), (c) Case 8's pitch error
+    growing with time (C8c)"""
+    deg = lambda x: '%.0f' % (x * 180 / 3.141592653589793)
+    a = [r'\begin{tabular}[t]{@{}lrrrrr@{}}\multicolumn{6}{@{}l}{(a) responses from rest (K3, K5, K11)}\\\toprule',
+         r'Case 1 with & $\Delta\alpha$ & $\Delta\theta$ & $|\psi|_{\rm slew}$ & $|u|_{\rm slew}$ & $|u|_{1/12}$\\\midrule']
+    for r in read_tsv(os.path.join(d, 'response.tsv')):
+        a.append(r'%s & $%s^\circ$ & $%s^\circ$ & %s & %s & %s\\' % (
+            VARIANT_TEXT.get(r['name'], r['name']), deg(float(r['delta_alpha'])), deg(float(r['delta_theta'])),
+            fix(float(r['psi_slew']), 4), fix(float(r['u_slew']), 4), fix(float(r['u_twelfth']), 4)))
+    a.append(r'\bottomrule\end{tabular}')
+    b = [r'\begin{tabular}[t]{@{}lrrrrr@{}}\multicolumn{6}{@{}l}{(b) Cases 1--4 against (12)--(15) (P1, P2)}\\\toprule',
+         r' & \multicolumn{2}{c}{printed, 1/12} & \multicolumn{2}{c}{printed, orbit} & ours\\'
+         r'\cmidrule(lr){2-3}\cmidrule(lr){4-5}\cmidrule(l){6-6}',
+         r'case & $\psi$ & $u$ & $\psi$ & $u$ & $\psi$, 1/12\\\midrule']
+    pr = read_tsv(os.path.join(d, 'printed.tsv'))
+    for k in ('1', '2', '3', '4'):
+        t = next(r for r in pr if r['case'] == k and r['span'] == 'twelfth')
+        o = next(r for r in pr if r['case'] == k and r['span'] == 'orbit')
+        b.append(r'%s & %s & %s & %s & %s & %s\\' % (k, fix(float(t['psi_rel']), 3), fix(float(t['u_rel']), 3),
+                                                     fix(float(o['psi_rel']), 3), fix(float(o['u_rel']), 3),
+                                                     fix(float(t['ours_psi_rel']), 3)))
+    b.append(r'\bottomrule\end{tabular}')
+    rows = [[float(x) for x in (r['theta'], r['psi_num'], r['psi_ana'])] for r in read_tsv(os.path.join(d, 'growth8.tsv'))]
+    two_pi = 2 * 3.141592653589793
+    tw, orb = cmp(d, 'paper', 'twelfth', 8)['psi']['max'], cmp(d, 'paper', 'orbit', 8)['psi']['max']
+    # the spans' errors: 1/12 and one orbit from compare's JSON (C8c's numbers), between them from its TSV
+    errs = [tw] + [max(abs(p - n) for t, n, p in rows if t <= f * two_pi * (1 + 1e-12)) for f in (1 / 6, 1 / 4, 1 / 2)] + [orb]
+    c = [r'\begin{tabular}[t]{@{}lrrrrr@{}}\multicolumn{6}{@{}l}{(c) Case 8, pitch error from $\theta=0$ to (C8c)}\\\toprule',
+         r'orbit & 1/12 & 1/6 & 1/4 & 1/2 & 1\\\midrule',
+         r'max $|\Delta\psi|$ & ' + ' & '.join(fix(e, 4) for e in errs) + r'\\',
+         r'ratio & ' + ' & '.join(fix(e / tw, 2) for e in errs) + r'\\',
+         r'\bottomrule\end{tabular}']
+    return (r'\providecommand{\ClaimsMeasTable}{\begin{table}[tbp]\centering\footnotesize\setlength{\tabcolsep}{3pt}'
+            + '\n' + r'\begin{minipage}[t]{0.5\textwidth}' + '\n'.join(a) + r'\end{minipage}\hfill'
+            + '\n' + r'\begin{minipage}[t]{0.47\textwidth}\raggedleft' + '\n'.join(b) + '\n\n\\smallskip\n' + '\n'.join(c)
+            + r'\end{minipage}' + '\n' + r'\caption[What claims K3, K5, K11, P1, P2 and C8c measure]{What some claims of '
+            r'Table~\ref{t:claims} measure.  (a)~The peak numerical $|\psi|$, $|u|$ during the slew and $|u|$ to '
+            r'1/12 orbit, from rest, of Case~1 and of Case~1 with one slew or beam value changed: K3 and K5 '
+            r'compare the ratios with those of $\Delta\alpha/\Delta\theta$ and $\Delta\alpha/\Delta\theta^2$, K11 '
+            r'the soft beam with the stiff one.  (b)~The relative error of the paper\textquoteright s printed forms, '
+            r'evaluated as printed, against the numerical solution of (12)--(15), and of our closed form.  '
+            r'(c)~The largest pitch error of our closed form in Case~8 over spans growing from $\theta=0$, and '
+            r'its ratio to that over 1/12 orbit; the last ratio is C8c.  Generated by '
+            r'\texttt{scripts/claims\_tables.py measures}.}\label{t:clmeas}\end{table}}' + '\n')
+
+
 def main(argv):
     if len(argv) < 3:
         sys.exit(__doc__)
@@ -225,6 +280,8 @@ def main(argv):
         print(budget(argv[2:]))
     elif cmd == 'improved':
         print(improved(argv[2]))
+    elif cmd == 'measures':
+        sys.stdout.write(measures(argv[2]))
     elif cmd == 'numbers':
         sys.stdout.write(numbers(argv[2]))
     else:

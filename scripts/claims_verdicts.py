@@ -36,6 +36,7 @@ import sys
 COLUMNS = ['id', 'where', 'claim', 'quote', 'measure', 'value', 'unit', 'rule', 'holds', 'limits', 'stated_limits', 'abstract',
            'kind']
 VERDICTS = ('holds', 'holds within stated limits', 'fails')
+KINDS = ('result', 'data', 'ours')   # a finding of the paper; a statement of the case data; a finding of ours
 
 
 def read_claims(path):
@@ -54,8 +55,8 @@ def read_claims(path):
                 sys.exit('claims_verdicts: %s:%d: %d columns, expected %d' % (path, n, len(cells), len(COLUMNS)))
             r = dict(zip(COLUMNS, cells))
             r['line'] = n
-            if r['kind'] not in ('result', 'data'):
-                sys.exit('claims_verdicts: %s:%d: kind: %r is not result or data' % (path, n, r['kind']))
+            if r['kind'] not in KINDS:
+                sys.exit('claims_verdicts: %s:%d: kind: %r is not result, data or ours' % (path, n, r['kind']))
             if r['rule'] not in ('le', 'ge'):
                 sys.exit('claims_verdicts: %s:%d: rule: %r is not le or ge' % (path, n, r['rule']))
             # issue 26.11: one row per id, finite numeric thresholds (a nan made every
@@ -168,6 +169,24 @@ class Data:
                     'delta_theta', 'psi', 'dpsi', 'u', 'du')
             return sum(1 for k in keys if k not in skip and abs(float(ia[k]) - float(ib[k])) > 1e-12)
 
+        def cells(relfile, name):                       # a column of a TSV, every row
+            return [float(r[name]) for r in self.tsv(relfile)]
+
+        def pick(relfile, column, **key):               # COLUMN of the one row whose columns equal KEY
+            hits = [r for r in self.tsv(relfile) if all(r.get(c) == str(v) for c, v in key.items())]
+            if len(hits) != 1:
+                raise KeyError('%s: %d rows with %s' % (relfile, len(hits), key))
+            return float(hits[0][column])
+
+        def resp(name, col):                            # scripts/claims_response.py slew: a variant's number
+            return pick('data/claims/response.tsv', col, name=name)
+
+        def rate(name, p):                              # that variant's delta_alpha / delta_theta^p
+            return resp(name, 'delta_alpha') / resp(name, 'delta_theta') ** p
+
+        def slewrate(k):                                # a case's delta_alpha / delta_theta
+            return solve(k, 'inputs.delta_alpha') / solve(k, 'inputs.delta_theta')
+
         def cases(a, b):
             return range(a, b + 1)
 
@@ -176,6 +195,7 @@ class Data:
 
         return {'J': J, 'rel': rel, 'cmpv': cmpv, 'solve': solve, 'forcing': forcing, 'budget': budget,
                 'macro': macro, 'rx': rx, 'share': share, 'col': col, 'differ': differ, 'cases': cases,
+                'cells': cells, 'pick': pick, 'resp': resp, 'rate': rate, 'slewrate': slewrate,
                 'deg': deg, 'abs': abs, 'max': max, 'min': min, 'float': float, 'sum': sum, 'len': len,
                 'pi': math.pi, 'range': range}
 
@@ -295,51 +315,80 @@ def tex(rows):
     out.append(r'\makeatother')
     out.append(r'\providecommand{\clverdict}[1]{\csname clv@V@#1\endcsname}')
     out.append(r'\providecommand{\clvalue}[1]{\csname clv@N@#1\endcsname}')
-    tally = {v: [r for r in rows if r['verdict'] == v] for v in VERDICTS}
-    out.append(r'\providecommand{\ClaimsN}{%d}' % len(rows))
+    paper = [r for r in rows if r['kind'] != 'ours']   # the paper's claims; ours counted apart
+    ours = [r for r in rows if r['kind'] == 'ours']
+    tally = {v: [r for r in paper if r['verdict'] == v] for v in VERDICTS}
+    out.append(r'\providecommand{\ClaimsN}{%d}' % len(paper))
     out.append(r'\providecommand{\ClaimsHold}{%d}' % len(tally[VERDICTS[0]]))
     out.append(r'\providecommand{\ClaimsLimits}{%d}' % len(tally[VERDICTS[1]]))
     out.append(r'\providecommand{\ClaimsFail}{%d}' % len(tally[VERDICTS[2]]))
     # the abstract: the tally and the claims marked for it, each with its verdict and number
-    key = [r for r in rows if r['abstract'] != '-']
+    key = [r for r in paper if r['abstract'] != '-']
     sent = ['%s (%s): \\emph{%s}' % (r['claim'], r['abstract'].replace('{v}', '$' + num(r['v']) + '$'), r['verdict'])
             for r in key]
     hold_data = sum(1 for r in tally[VERDICTS[0]] if r['kind'] == 'data')
     out.append(r'\providecommand{\ClaimsDataN}{%d}' % sum(1 for r in rows if r['kind'] == 'data'))
+    out.append(r'\providecommand{\ClaimsOursN}{%d}' % len(ours))
+    ours_sent = ''
+    if ours:   # our findings on the paper's sentences, counted apart: each with its number and verdict
+        ours_sent = '  %s of ours, counted apart: %s.' % (
+            'A finding' if len(ours) == 1 else 'Findings',
+            '; '.join('%s, %s%s: \\emph{%s}' % (r['id'], r['claim'], ' (%s)' % r['abstract'].replace('{v}', '$' + num(r['v']) + '$')
+                                                if r['abstract'] != '-' else ' ($%s$)' % num(r['v']), r['verdict']) for r in ours))
+    out.append(r'\providecommand{\ClaimsOursSentence}{%s}' % ours_sent.strip())
     out.append(r'\providecommand{\ClaimsHoldData}{%d}' % hold_data)
     out.append("\\providecommand{\\ClaimsAbstract}{Of the paper's %d claims we measure (each sentence of its "
                "results and conclusions that states a fact, and the model statements they rest on), %d hold "
                "(%d of them statements of the case data), "
                "%d hold within stated limits and %d fail, by thresholds kept with the claims in "
-               "\\texttt{paper/claims.tsv}.  " % (len(rows), len(tally[VERDICTS[0]]), hold_data, len(tally[VERDICTS[1]]),
+               "\\texttt{paper/claims.tsv}.  " % (len(paper), len(tally[VERDICTS[0]]), hold_data, len(tally[VERDICTS[1]]),
                                                   len(tally[VERDICTS[2]]))
-               + 'In particular: ' + '; '.join(sent) + '.}')
+               + 'In particular: ' + '; '.join(sent) + '.' + ours_sent + '}')
     # the verdict section: what fails and what holds only within limits, one line each
-    items = []
-    for v in (VERDICTS[2], VERDICTS[1]):
-        for r in tally[v]:
-            items.append(r'\item[\textbf{%s}] %s (%s): %s; %s' % (r['id'], r['claim'], r['where'], valunit(r), verdict_tex(r)))
-    out.append(r'\providecommand{\ClaimsVerdictList}{\begin{description}\itemsep0pt' + '\n' + '\n'.join(items)
-               + '\n' + r'\end{description}}')
+    # the verdict section: what fails and what holds only within limits, ids and numbers (the table says the rest)
+    groups = []
+    for v, label in ((VERDICTS[2], 'fail'), (VERDICTS[1], 'hold within stated limits')):
+        ids = ['%s%s ($%s$)' % (r['id'], ' (ours)' if r['kind'] == 'ours' else '', num(r['v'])) for r in rows if r['verdict'] == v]
+        if ids:
+            groups.append(r'\emph{%s}: %s' % (label, ', '.join(ids)))
+    out.append(r'\providecommand{\ClaimsVerdictList}{%s.}' % '; '.join(groups))
     holds = ', '.join(r['id'] for r in tally[VERDICTS[0]])
     out.append(r'\providecommand{\ClaimsHoldList}{%s}' % holds)
     out.append(r'\providecommand{\ClaimsFlips}{%s}' % flips(rows))
     out.append(r'\providecommand{\ClaimsFlipN}{%d}' % sum(1 for r in rows if r['half'] != r['verdict'] or r['double'] != r['verdict']))
     # the claims section: the whole table
     t = [r'\providecommand{\ClaimsTable}{\begin{center}\scriptsize\setlength{\tabcolsep}{3pt}',
-         r'\begin{longtable}{@{}>{\raggedright}p{0.6cm}>{\raggedright}p{5.3cm}>{\raggedright}p{4.7cm}>{\raggedright}p{4.0cm}>{\raggedright\arraybackslash}p{1.3cm}@{}}',
+         r'\begin{longtable}{@{}>{\raggedright}p{0.6cm}>{\raggedright}p{5.7cm}>{\raggedright}p{5.1cm}>{\raggedright}p{3.2cm}>{\raggedright\arraybackslash}p{1.3cm}@{}}',
          "\\caption[The paper's claims and their verdicts]{The paper's claims, each with its measured number, threshold and verdict, "
          "and the verdicts with both thresholds halved and doubled "
          "(generated from \\texttt{paper/claims.tsv} by \\texttt{scripts/claims\\_verdicts.py}).}\\label{t:claims}\\\\\\toprule",
          r'id & the paper (where; quoted) & our number (the command that measures it) & threshold, verdict & at $\times\frac12$; $\times2$\\\midrule\endfirsthead',
          r'\toprule id & the paper (where; quoted) & our number (the command) & threshold, verdict & at $\times\frac12$; $\times2$\\\midrule\endhead',
          r'\bottomrule\endfoot']
+    said = {}   # a sentence quoted once: later rows that measure it again name the first
+    sens_of = lambda r, k: (r'\textbf{%s}' if r[k] != r['verdict'] else '%s') % SHORT[r[k]]
     for r in rows:
+        if r['kind'] == 'data':
+            continue
         sens = lambda k: (r'\textbf{%s}' if r[k] != r['verdict'] else '%s') % SHORT[r[k]]
-        t.append(r'%s & %s: ``%s' "''" r' & %s (%s) & %s: %s & %s; %s\\' % (
-            r['id'], r['where'], quote_tex(r['quote']), valunit(r), cmd_tex(r['measure']),
+        q = said.setdefault(r['quote'], r['id'])
+        quote = "``%s''" % quote_tex(r['quote']) if q == r['id'] else 'the sentence of %s' % q
+        t.append(r'%s & %s: %s & %s (%s) & %s: %s & %s; %s\\' % (
+            r['id'], r['where'], quote, valunit(r), cmd_tex(r['measure']),
             rule_text(r), verdict_tex(r), sens('half'), sens('double')))
     t.append(r'\end{longtable}\end{center}}')
+    out += t
+    # the statements of the case data, apart: the sentence in short (quoted in paper/claims.tsv)
+    t = [r'\providecommand{\ClaimsDataTable}{\begin{table}[tbp]\centering\scriptsize\setlength{\tabcolsep}{3pt}',
+         r'\begin{tabular}{@{}>{\raggedright}p{0.6cm}>{\raggedright}p{5.7cm}>{\raggedright}p{6.1cm}>{\raggedright}p{2.2cm}>{\raggedright\arraybackslash}p{1.3cm}@{}}\toprule',
+         r'id & the case the sentence describes (where) & our number & threshold, verdict & at $\times\frac12$; $\times2$\\\midrule']
+    for r in rows:
+        if r['kind'] == 'data':
+            t.append(r'%s & %s (%s) & %s & %s: %s & %s; %s\\' % (
+                r['id'], r['claim'], r['where'], valunit(r), rule_text(r), verdict_tex(r), sens_of(r, 'half'), sens_of(r, 'double')))
+    t.append(r'\bottomrule\end{tabular}' + "\\caption[The statements of the case data]{The paper's statements of the case "
+             "data, checked against the case files and counted apart from its findings; the sentences are quoted in "
+             "\\texttt{paper/claims.tsv} (generated by \\texttt{scripts/claims\\_verdicts.py}).}\\label{t:claimsdata}\\end{table}}")
     out += t
     return '\n'.join(out) + '\n'
 
