@@ -9,13 +9,15 @@
 # to: chosen before the form was measured on them).  Per case and span the
 # worst of psi, u relative error (max |error| over the response's half
 # peak-to-peak):
-#   1. <= GOAL = 0.01 (the issue's goal), except where EXCEPT gives the
-#      measured shortfall's bound (the slow form during the slew has no
-#      terms at twice the vibration frequency: with a large vibration, u0 =
-#      0.1 in Case 6 and 0.42 of amplitude in Case 8, the foreshortening's
-#      pitch at 2 omega_v is 3-7e-4 rad during the slew);
+#   1. <= GOAL = 0.01 (the issue's goal), in every case and span: the
+#      slow form carries the fast terms of the foreshortening (the pitch at
+#      omega_v and 2 omega_v, the vibration at 0 and 2 omega_v; slowfreq.c
+#      fit_nodes) and (52) the torus's forced terms (afterslew.c
+#      sv_after_torus_terms).  Without them Case 6 was 0.022 and Case 8
+#      0.018 over 1/12 orbit; with them measured at most 2.4e-6 in Cases
+#      1-7 and 1.6e-3 in Case 8, 1.7e-3 near them (Case 1 epsilon 0.03 ...);
 #   2. never worse than the derived form's + MARGIN (rounding of equal
-#      errors), except EXCEPT's 'worse' entries;
+#      errors);
 #   3. the jump at the slew end (largest of psi, psi', u, u') <= 1e-6.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
@@ -25,10 +27,6 @@ plan 60
 import json, re, subprocess, sys
 S = sys.argv[1]
 GOAL, MARGIN, JUMP = 0.01, 5e-4, 1e-6
-# measured shortfalls (issue 27 note): (case, span) -> bound of the worst error, and 'worse' where the
-# derived form is better over that span
-EXCEPT = {('case6', 'twelfth'): (0.025, 'worse'), ('case8', 'twelfth'): (0.02, None),
-          ('case6 r_v=70', 'twelfth'): (0.022, 'worse')}
 NEAR = [(1, 'r_v', '45'), (1, 'r_v', '80'), (1, 'epsilon', '0.03'), (1, 'delta_alpha', '40 deg'),
         (2, 'delta_alpha', '25 deg'), (2, 'r_v', '55'), (3, 'r_v', '100'), (4, 'epsilon', '0.015'),
         (5, 'delta_alpha', '35 deg'), (5, 'r_v', '50'), (6, 'r_v', '70'), (7, 'epsilon', '0.025')]
@@ -49,15 +47,15 @@ for name, text in cases:
         for _ in range(3):
             print('FAIL %s: compare failed [issue 27 item 2]' % name)
         continue
-    acc = [(span, r[span][0][0], EXCEPT.get((name, span), (GOAL, None))[0]) for span in r]
-    line = ', '.join('%s %.4f <= %g' % a for a in acc)
+    acc = [(span, r[span][0][0], GOAL) for span in r]
+    line = ', '.join('%s %.2g <= %g' % a for a in acc)
     print('%s %s consistent closed form vs consistent numerics: %s [issue 27 item 2: goal 0.01]'
           % ('PASS' if all(e <= b for _, e, b in acc) else 'FAIL', name, line))
-    wr = [(span, r[span][0][0], r[span][1][0], EXCEPT.get((name, span), (0, None))[1] == 'worse') for span in r]
+    wr = [(span, r[span][0][0], r[span][1][0], False) for span in r]
     okw = all(c <= d + MARGIN or exc for _, c, d, exc in wr)
     print('%s %s not worse than the derived form (+%g): %s [issue 27 item 2]'
           % ('PASS' if okw else 'FAIL', name, MARGIN,
-             ', '.join('%s %.4f vs %.4f%s' % (s, c, d, ' (measured exception)' if e else '') for s, c, d, e in wr)))
+             ', '.join('%s %.2g vs %.2g%s' % (s, c, d, ' (measured exception)' if e else '') for s, c, d, e in wr)))
     j = max(r[span][0][1] for span in r)
     print('%s %s jump at the slew end %.2g <= %g [issue 27 item 2]' % ('PASS' if j <= JUMP else 'FAIL', name, j, JUMP))
 PY

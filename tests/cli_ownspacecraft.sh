@@ -46,9 +46,10 @@ own=$("$S" compare "$RS" --format json 2>/dev/null | rel)
   || bad "resonant verdict" "issue 28 item 5" "$v / want $want"
 v=$("$S" compare cases/case1.ini --model derived --form improved --tolerance 5% 2>/dev/null | tail -1)
 own=$("$S" compare cases/case1.ini --model derived --form improved --format json 2>/dev/null | rel)
-got=$(echo "$v" | sed -n 's/^verdict: the closed form holds on this case: measured error \([^ ]*\) of the response in u (tolerance 0.05)$/\1/p')
+# (the consistent improved form, far closer against its own numerics, is named as "closer still")
+got=$(echo "$v" | sed -n 's/^verdict: the closed form holds on this case: measured error \([^ ]*\) of the response in u (tolerance 0.05)\(; closer still: --model consistent --form improved (measured [^)]*)\)\?$/\1/p')
 [ -n "$got" ] && "$PY" -c "import sys; sys.exit(0 if abs($got/$own-1) < 5e-3 else 1)" \
-  && ok "trusted case 1 (derived, improved): holds, error $got = compare's relative, no remedy" "issue 28 item 5" \
+  && ok "trusted case 1 (derived, improved): holds, error $got = compare's relative, no remedy (consistent closer still)" "issue 28 item 5" \
   || bad "trusted verdict" "issue 28 item 5" "$v / $own"
 v=$("$S" analytic "$RS" --points 3 2>&1 >/dev/null | tail -1)
 [[ $v == "slewvop: verdict: $RS: the closed form does not hold on this case: estimated error "*"; use --model derived --form improved (estimated "* ]] \

@@ -9,7 +9,7 @@
 
 The text: 'During slewing:' / 'After slewing:' each followed by 'psi = ...' and 'u = ...'; the slow
 form (--form improved) by 'where s = theta/T ...' and the polynomials phi_m, W_m, S_m, C_m,
-alpha_p, alpha_v in s.  Each expression is turned into Python by a few textual rules and evaluated."""
+alpha_p, alpha_v in s (the consistent form also F_m(s) and the polynomials B_mj, D_mj in it).  Each expression is turned into Python by a few textual rules and evaluated."""
 import math
 import re
 import sys
@@ -20,10 +20,20 @@ MODE = re.compile(r'W_([pv])\(s\)\[S_\1\(s\) sin phi_\1\(s\) \+ C_\1\(s\) cos ph
 def to_py(expr):
     e = MODE.sub(lambda m: '(W%s*(S%s*math.sin(phi%s) + C%s*math.cos(phi%s)))' % ((m.group(1),) * 5), expr)
     e = e.replace('alpha_p(s)', 'ap').replace('alpha_v(s)', 'av')
+    # the consistent form's fast terms: {W_m[...] + F_m(s)}
+    e = e.replace('{', '(').replace('}', ')').replace('F_p(s)', 'Fp').replace('F_v(s)', 'Fv')
     e = e.replace(') sin(', ')*math.sin(')
     e = re.sub(r'(\d) sin\(', r'\1*math.sin(', e)
     e = re.sub(r'(?<![\w.])sin\(', 'math.sin(', e)
     return e
+
+
+def fast(text):
+    """'B_p1(s) sin phi_v(s) + D_p2(s) cos 2phi_v(s) + D_v0(s) ...' -> Python"""
+    e = re.sub(r'([BD])_([pv]\d)\(s\) (sin|cos) (\d*)phi_v\(s\)',
+               lambda m: '%s%s*math.%s(%s*phiv)' % (m.group(1), m.group(2), m.group(3), m.group(4) or '1'), text)
+    e = re.sub(r'([BD])_([pv]\d)\(s\)', r'\1\2', e)
+    return compile(e, 'fast', 'eval')
 
 
 def poly(text):
@@ -35,7 +45,7 @@ def poly(text):
 
 def parse(path):
     lines = open(path, encoding='utf-8').read().splitlines()
-    phase, out, polys, T = None, {}, {}, None
+    phase, out, polys, T, fasts = None, {}, {}, None, {}
     for ln in lines:
         if ln.startswith('During slewing:'):
             phase = 'during'
@@ -47,14 +57,17 @@ def parse(path):
         elif ln.startswith('where s = theta/'):
             T = float(ln.split('/')[1].split()[0])
         else:
-            m = re.match(r'(phi|W|S|C|alpha)_([pv])\(s\) = (.*)$', ln)
+            m = re.match(r'(phi|W|S|C|alpha|B|D)_([pv]\d?)\(s\) = (.*)$', ln)
+            f = re.match(r'F_([pv])\(s\) = (.*)$', ln)
             if m and phase == 'during':
                 polys[m.group(1) + m.group(2)] = poly(m.group(3))
-    return out, polys, T
+            elif f and phase == 'during':
+                fasts['F' + f.group(1)] = fast(f.group(2))
+    return out, polys, T, fasts
 
 
 def evaluate(form, theta, dtheta):
-    out, polys, T = form
+    out, polys, T, fasts = form
     phase = 'during' if theta <= dtheta else 'after'
     env = {'math': math, 'theta': theta}
     if phase == 'during' and T is not None:
@@ -63,6 +76,8 @@ def evaluate(form, theta, dtheta):
         for k, c in polys.items():
             env[k] = eval(c, {'s': s})
         env['ap'], env['av'] = env.get('alphap', 0.0), env.get('alphav', 0.0)
+        for k, c in fasts.items():
+            env[k] = eval(c, env)
     return eval(out[(phase, 'psi')], env), eval(out[(phase, 'u')], env)
 
 

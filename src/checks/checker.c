@@ -217,7 +217,7 @@ static void check_term(const sv_solution *s, const sv_ledger *L, const char *tag
         add_row(o, L, tag, nm, &t->coef, v, t->line);
         return;
     }
-    int forced = mode[0] == 'f';
+    int forced = mode[0] == 'f' || mode[0] == 't';
     int own = !forced && ((mode[0] == 'p') == (is_u == 0));
     if (t->coef.present) {
         const char *slot = forced ? "amp" : t->has_group ? "coef" : own ? "amp" : "product";

@@ -139,11 +139,10 @@ int sv_improved_after_pass(const sv_solution *s, const double fr[4], sv_after *A
    difference of the free terms' shapes (the torus's Phi about the exact
    equilibrium, (52)'s alpha_p, alpha_v of (43)): (52) plus it is the torus
    at Dtheta. */
-static void torus_forced(const sv_solution *s, const sv_after *A, double x[4])
+static void torus_forced_at(const sv_solution *s, const sv_after *A, double th, double x[4])
 {
     const sv_torus_shape *T = &s->sf.torus_shape;
     const sv_linear *L = &A->lin;
-    const double th = s->c.dtheta;
     const double tau[2] = {(L->omega_p + A->dgamma_p) * th + A->gamma_p, (L->omega_v + A->dgamma_v) * th + A->gamma_v};
     const double amp[2] = {A->A_p, A->A_v}, w[2] = {L->omega_p + A->dgamma_p, L->omega_v + A->dgamma_v};
     const double own[2][2] = {{1, L->alpha_p}, {L->alpha_v, 1}}; /* (52): psi, u (rows) of each mode (columns) */
@@ -157,10 +156,15 @@ static void torus_forced(const sv_solution *s, const sv_after *A, double x[4])
     }
 }
 
+void sv_torus_forced_at(const sv_solution *s, double th, double x[4])
+{
+    torus_forced_at(s, &s->a, th, x);
+}
+
 void sv_handover_forced(const sv_solution *s, const sv_after *A, double x[4])
 {
     if (s->sf.torus_ok && s->sf.torus_shape.on)
-        torus_forced(s, A, x);
+        torus_forced_at(s, A, s->c.dtheta, x);
     else
         sv_gyro_forced(s, A, x);
 }
@@ -231,7 +235,56 @@ int sv_improved_after(sv_solution *s, const double st[4], sv_error *err)
                        "passes (last change %.3g of a state of size %.3g)",
                        SV_GYRO_FP_MAXIT, change, scale);
     memcpy(A->start, st, sizeof A->start);
+    const sv_closed_terms *row = sv_closed_terms_of(s->opts.model);
+    if (row && row->fast && F->torus_ok && F->torus_shape.on)
+        sv_after_torus_terms(s, A);
     return 0;
+}
+
+/* The torus's forced part (torus_forced_at: its Fourier terms other than
+   (52)'s free ones, and the difference of the mode shapes) as sines of
+   theta: for each harmonic k = (k1, k2) of the half plane (k1 > 0, or k1 = 0
+   and k2 > 0), frequency w_k = k1 Omega_p + k2 Omega_v, phase k1 gamma_p +
+   k2 gamma_v of (52), and in coordinate i (psi, u)
+     Re(Z e^{i (w_k theta + k1 gamma_p + k2 gamma_v)}),
+     Z = sum_m Phi[i][m] (Q_m[k] + conj Q_m[-k]) (- i (Phi[i][m] - (52)'s shape) A_m at k = e_m),
+   = |Z| sin(w_k theta + phase + arg Z + pi/2).  So (52) with them is the
+   torus at every theta, not only at Dtheta. */
+void sv_after_torus_terms(const sv_solution *s, sv_after *A)
+{
+    enum { K = SV_TORUS_K };
+    const sv_torus_shape *T = &s->sf.torus_shape;
+    const sv_linear *L = &A->lin;
+    const double own[2][2] = {{1, L->alpha_p}, {L->alpha_v, 1}}, amp[2] = {A->A_p, A->A_v};
+    const double w[2] = {L->omega_p + A->dgamma_p, L->omega_v + A->dgamma_v}, g[2] = {A->gamma_p, A->gamma_v};
+    A->nt = 0;
+    for (int k1 = 0; k1 <= K; k1++)
+        for (int k2 = -K; k2 <= K; k2++) {
+            if (k1 == 0 && k2 <= 0)
+                continue;
+            double zr[2] = {0, 0}, zi[2] = {0, 0};
+            for (int m = 0; m < 2; m++) {
+                const double qr = T->re[m][k1 + K][k2 + K] + T->re[m][K - k1][K - k2];
+                const double qi = T->im[m][k1 + K][k2 + K] - T->im[m][K - k1][K - k2];
+                const int em = (m == 0 && k1 == 1 && k2 == 0) || (m == 1 && k1 == 0 && k2 == 1);
+                for (int i = 0; i < 2; i++) {
+                    zr[i] += T->phi[i][m] * qr;
+                    zi[i] += T->phi[i][m] * qi - (em ? (T->phi[i][m] - own[i][m]) * amp[m] : 0);
+                }
+            }
+            if (zr[0] == 0 && zi[0] == 0 && zr[1] == 0 && zi[1] == 0)
+                continue;
+            const int t = A->nt++;
+            /* a negative frequency (Omega_p - Omega_v) as a positive one:
+               sin(w th + g) = sin(-w th + pi - g) */
+            const double wk = k1 * w[0] + k2 * w[1], sg = wk < 0 ? -1 : 1;
+            A->tw[t] = sg * wk;
+            for (int i = 0; i < 2; i++) {
+                const double g0 = k1 * g[0] + k2 * g[1] + atan2(zi[i], zr[i]) + M_PI / 2;
+                A->ta[i][t] = hypot(zr[i], zi[i]);
+                A->tg[i][t] = remainder(wk < 0 ? M_PI - g0 : g0, 2 * M_PI);
+            }
+        }
 }
 
 int sv_first_order_state(const sv_solution *s, sv_residual_kind kind, double st[4], sv_error *err)

@@ -33,6 +33,11 @@ void sv_gyro_forced(const sv_solution *s, const sv_after *A, double x[4]);
    and double-frequency terms, and its mode shapes less (52)'s), else
    sv_gyro_forced. */
 void sv_handover_forced(const sv_solution *s, const sv_after *A, double x[4]);
+/* The same forced part at any theta (after the slew), with s->a. */
+void sv_torus_forced_at(const sv_solution *s, double th, double x[4]);
+/* That forced part as (52)'s terms A->nt, tw, ta, tg (butenin.h): the
+   consistent improved form's (52) is the torus at every theta. */
+void sv_after_torus_terms(const sv_solution *s, sv_after *A);
 
 /* The state at Dtheta of the first-order variation of parameters in
    Cartesian elements, driven by: the paper's f, g (32)-(33); the residual of

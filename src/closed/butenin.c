@@ -57,12 +57,12 @@
 /* ---------- the closed forms (butenin.h) ---------- */
 
 static const sv_closed_terms closed_terms[] = {
-    {SV_EOM_PAPER, 0, 0, NULL},
-    {SV_EOM_DERIVED, 1, 0,
+    {SV_EOM_PAPER, 0, 0, 0, NULL},
+    {SV_EOM_DERIVED, 1, 0, 0,
      "(model: derived -- the Lagrange equations of the stated model; C12, C21 with cos(alpha), "
      "D24 = -1.5 beta1/(1+eps), D28 = D29 = 0)"},
     /* issue 27 */
-    {SV_EOM_CONSISTENT, 1, 1,
+    {SV_EOM_CONSISTENT, 1, 1, 1,
      "(model: consistent -- the derived terms (C12, C21 with cos(alpha), D24 = -1.5 beta1/(1+eps), "
      "D28 = D29 = 0) and C24 with the linear u terms of the u^2 energy and the foreshortening)"},
 };
@@ -234,6 +234,7 @@ typedef struct {
     double c_psi, c_u;
     mode_term m[2];         /* pitch, vibration */
     const sv_forcing *f;    /* SV_NFORCE forced terms, or NULL */
+    const sv_after *tor;    /* (52)'s forced torus terms (nt of them), or NULL */
 } closed_form;
 
 /* the phase of free mode k at theta */
@@ -264,6 +265,14 @@ static void form_eval_sc(const closed_form *F, double th, int velocity, const do
     x->u = F->c_u + L->alpha_v * P[0] + P[1];
     x->du = L->alpha_v * dP[0] + dP[1];
     x->ddu = L->alpha_v * ddP[0] + ddP[1];
+    if (F->tor)
+        for (int t = 0; t < F->tor->nt; t++) {
+            const sv_after *A = F->tor;
+            const double w = A->tw[t], pp = w * th + A->tg[0][t], pu = w * th + A->tg[1][t];
+            const double sp = sin(pp), sq = sin(pu), cp = cos(pp), cq = cos(pu);
+            x->p += A->ta[0][t] * sp;  x->dp += A->ta[0][t] * w * cp;  x->ddp -= A->ta[0][t] * w * w * sp;
+            x->u += A->ta[1][t] * sq;  x->du += A->ta[1][t] * w * cq;  x->ddu -= A->ta[1][t] * w * w * sq;
+        }
     if (!F->f)
         return;
     for (int i = 0; i < SV_NFORCE; i++) {
@@ -298,7 +307,7 @@ static closed_form form_during(const sv_during *d, int corrected, double c_psi)
     double dAv = corrected ? d->dA_v : 0, dgv = corrected ? d->dgamma_v : 0;
     closed_form F = {L, c_psi, 0.0,
                      {{d->A_p0, dAp, L->omega_p + dgp, d->gamma_p0}, {d->A_v0, dAv, L->omega_v + dgv, d->gamma_v0}},
-                     d->f};
+                     d->f, NULL};
     return F;
 }
 
@@ -308,7 +317,7 @@ static closed_form form_after(const sv_after *A)
     const sv_linear *L = &A->lin;
     closed_form F = {L, L->psi0 + A->A13, A->A23,
                      {{A->A_p, 0.0, L->omega_p + A->dgamma_p, A->gamma_p}, {A->A_v, 0.0, L->omega_v + A->dgamma_v, A->gamma_v}},
-                     NULL};
+                     NULL, A->nt > 0 ? A : NULL};
     return F;
 }
 
@@ -332,7 +341,7 @@ static int invert_modes(const sv_linear *L, double x, double y, double xd, doubl
 int sv_initial_amplitudes(const sv_linear *L, const sv_forcing f[SV_NFORCE], const sv_case *c,
                           double *Ap, double *gp, double *Av, double *gv, sv_error *err)
 {
-    closed_form F = {L, 0.0, 0.0, {{0, 0, 0, 0}, {0, 0, 0, 0}}, f}; /* the forced part alone */
+    closed_form F = {L, 0.0, 0.0, {{0, 0, 0, 0}, {0, 0, 0, 0}}, f, NULL}; /* the forced part alone */
     lin_state fz;
     form_eval(&F, 0.0, 1, &fz);
     return invert_modes(L, c->psi_init - L->psi0 - fz.p, c->u_init - fz.u, c->dpsi_init - fz.dp,
@@ -484,7 +493,7 @@ static void fg_after_init(const sv_solution *s, const sv_after *A, fg_after_ctx 
     const double e = c->eps, el = c->eps_l, k = K->k, e3 = K->eps3, e4 = K->eps4, b1 = K->beta1;
     const double dJ = c->J02 - c->J01, kb = b1 / (1 + e), af = sv_alpha_f(c), ps = L->psi0;
     /* psi~ = psi - psi0*, u of (52); the free phases t1, t2 (m[].g) per node */
-    closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, 0.0}, {A->A_v, 0.0, L->omega_v, 0.0}}, NULL};
+    closed_form F = {L, A->A13, A->A23, {{A->A_p, 0.0, L->omega_p, 0.0}, {A->A_v, 0.0, L->omega_v, 0.0}}, NULL, NULL};
     C->F = F;
     double s1 = sin(2 * ps + af), c1 = cos(2 * ps + af), sA = sin(2 * ps + 2 * af), cA = cos(2 * ps + 2 * af);
     double V = k * el * b1 * s1 + e * el * el * e4 * sA;

@@ -32,6 +32,7 @@
 #include "slowform.h"
 
 #define SV_NFORCE 7 /* i = 3..9 */
+#define SV_AFTER_NT 24 /* forced torus terms of (52): the half of the (2 SV_TORUS_K + 1)^2 harmonics */
 
 typedef struct {
     double psi0;                              /* (17) */
@@ -65,6 +66,11 @@ typedef struct {
     double A_p, gamma_p, A_v, gamma_v;
     double F[4], G[4];                        /* phase averages of f*, g* */
     double dA_p, dA_v, dgamma_p, dgamma_v;
+    /* the forced terms of the invariant torus (afterslew.h sv_after_torus_terms;
+       the consistent improved form, nt > 0): (52) plus
+         psi: sum_t ta[0][t] sin(tw[t] theta + tg[0][t]),  u: ta[1], tg[1] */
+    int nt;
+    double tw[SV_AFTER_NT], ta[2][SV_AFTER_NT], tg[2][SV_AFTER_NT];
 } sv_after;
 
 typedef enum {
@@ -84,10 +90,13 @@ typedef enum {
  *   stiff   C24 carries the terms linear in u of the model's O(u^2) energy
  *           (the u^2 terms of T and V and the foreshortening's centrifugal
  *           and gravity-gradient stiffening, stated.h: butenin.c stiffening());
+ *   fast    the improved form's fast terms quadratic in the vibration (slowfreq.h
+ *           step 3, afterslew.h: (52)'s forced torus terms);
  *   note    the line solve's paper layout prints under its header, or NULL. */
 typedef struct {
     sv_eom_kind kind;
     int stated, stiff;
+    int fast; /* --form improved carries the fast terms of the foreshortening (slowform.h nfd, (52)'s torus terms) */
     const char *note;
 } sv_closed_terms;
 /* The row of kind, NULL for a model without a closed form of its own (full). */

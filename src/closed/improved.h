@@ -38,12 +38,14 @@
  * functions (as (49) does), never from integrating the equations of motion.
  * Order (report/consistent_order.txt, make consistent-order): the slow
  * frequency is exact in alpha (adiabatic to first order in alpha'/omega);
- * the residual correction is one order per Picard pass but carries no
- * component fast against the slew (the foreshortening's pitch at 2 omega_v,
- * quadratic in the vibration amplitude); the torus is Lindstedt to its fixed
- * point.  Measured on Case 1 of the consistent model: the error over one
- * orbit grows as delta_alpha^3 (relative: second order in the response) and
- * as u(0)^2.
+ * the residual correction is one order per Picard pass; the torus is
+ * Lindstedt to its fixed point.  For the consistent model (butenin.h row
+ * 'fast') the components fast against the slew -- the foreshortening's
+ * terms quadratic in the vibration, the pitch at omega_v and 2 omega_v, the
+ * vibration at 0 and 2 omega_v -- are carried as fast terms of the slow
+ * form (slowfreq.c fit_nodes) and (52) carries the torus's forced terms
+ * (afterslew.h sv_after_torus_terms), so that (52) is the torus at every
+ * theta and the slow form ends where it starts.
  * Applied after sv_solve (never inside it: the closed form does not depend on
  * the exact equations) by sv_solve_form.  sv_improve returns -1 with err only
  * for out of memory; every other failure of the slow form is the fallback of

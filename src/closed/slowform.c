@@ -25,6 +25,24 @@ static void poly_theta(const double *c, int n, double th, double T, double v[3])
     v[2] /= T * T;
 }
 
+/* the fast terms of mode m (slowform.h nfd) added to q, q', q'' */
+static void fast_add(const sv_slowform *F, int m, double th, double q[3])
+{
+    double pv[3];
+    poly_theta(F->phi[1], F->nphi, th, F->T, pv);
+    for (int h = 0; h < SV_SLOW_NH; h++) {
+        const double j = F->fj[m][h], P = j * pv[0], dP = j * pv[1], ddP = j * pv[2];
+        double B[3], D[3];
+        poly_theta(F->fs[m][h], F->nfd, th, F->T, B);
+        poly_theta(F->fc[m][h], F->nfd, th, F->T, D);
+        const double sn = sin(P), cs = cos(P);
+        const double Ec = B[0] * cs - D[0] * sn, dEc = B[1] * cs - D[1] * sn, E = B[0] * sn + D[0] * cs;
+        q[0] += E;
+        q[1] += B[1] * sn + D[1] * cs + dP * Ec;
+        q[2] += B[2] * sn + D[2] * cs + 2 * dP * dEc + ddP * Ec - dP * dP * E;
+    }
+}
+
 /* one free mode q_m and its two derivatives, and its basis (b may be NULL) */
 static void mode_eval(const sv_slowform *F, int m, double th, double q[3], sv_slowform_basis *b)
 {
@@ -41,6 +59,8 @@ static void mode_eval(const sv_slowform *F, int m, double th, double q[3], sv_sl
     q[0] = W[0] * E;
     q[1] = W[1] * E + W[0] * dE;
     q[2] = W[2] * E + 2 * W[1] * dE + W[0] * ddE;
+    if (F->nfd > 0)
+        fast_add(F, m, th, q);
     if (b) {
         for (int k = 0; k < 3; k++) {
             b->ph[k] = ph[k];

@@ -27,6 +27,7 @@
 #define SV_SLOW_NF 7    /* forced terms, i = 3..9 */
 #define SV_SLOW_NC 14   /* polynomial coefficients, s^0 .. s^13 */
 #define SV_SLOW_PASSES 3 /* at most: Picard passes of the Green's function (slowfreq.h) */
+#define SV_SLOW_NH 2     /* fast harmonics per mode (slowform.h nfd) */
 #define SV_TORUS_K 3     /* harmonics of the torus's shape kept: |k1|, |k2| <= SV_TORUS_K */
 
 /* The shape of the invariant torus after the slew (improved_torus.h): in the
@@ -60,6 +61,16 @@ typedef struct {
     double w[2][SV_SLOW_NC];             /* W_m = sum w[m][k] s^k */
     double S[2][SV_SLOW_NC], C[2][SV_SLOW_NC]; /* S_m = sum S[m][k] s^k, C_m likewise */
     double fw[SV_SLOW_NF], fg[SV_SLOW_NF], f1[SV_SLOW_NF], f2[SV_SLOW_NF]; /* omega_i, gamma_i, A1i, A2i */
+    /* the fast terms of each mode's correction (nfd > 0; the consistent
+       model, slowfreq.h step 3): harmonics j = fj[m][h] of the vibration
+       phase phi_v with polynomial amplitudes,
+         q_m += sum_h fs[m][h](s) sin(j phi_v) + fc[m][h](s) cos(j phi_v):
+       what the foreshortening's terms quadratic in the vibration force in
+       the pitch mode at 2 omega_v (and the gyroscopic terms at omega_v) and
+       in the vibration mode at 2 omega_v and 0 (j = 0: fc alone) */
+    int nfd;                             /* coefficients of each amplitude; 0: no fast terms */
+    int fj[2][SV_SLOW_NH];
+    double fs[2][SV_SLOW_NH][SV_SLOW_NC], fc[2][SV_SLOW_NH][SV_SLOW_NC];
     double shp[2][SV_SLOW_NC];           /* the mode shapes along the slew (nsh > 0): shp[0] = alpha_v(s)
                                             (u of the pitch mode), shp[1] = alpha_p(s) (psi of the vibration mode) */
     /* diagnostics (not part of the form): the frequencies at both ends,

@@ -97,6 +97,7 @@ static void modal(const sv_slowform *F, double th, const double st[4], double q[
     sv_slowform G = *F;
     memset(G.S, 0, sizeof G.S); /* the forced part alone */
     memset(G.C, 0, sizeof G.C);
+    G.nfd = 0; /* the fast terms are part of the modes */
     double f[4];
     sv_slowform_eval(&G, th, f, NULL);
     const double e[2] = {st[0] - f[0], st[2] - f[2]}, de[2] = {st[1] - f[1], st[3] - f[3]};
@@ -117,6 +118,7 @@ static int match(sv_slowform *F, int m, int j, double th, double q, double dq, s
         sv_slowform G = B;
         memset(G.S[m], 0, sizeof G.S[m]);
         memset(G.C[m], 0, sizeof G.C[m]);
+        G.nfd = 0;
         (c ? G.C[m] : G.S[m])[j] = 1;
         double a[3];
         sv_slowform_mode(&G, m, th, a);
@@ -396,6 +398,118 @@ static int fit_corrections(sv_slowform *F, double T, long n, const double *sn, d
     return 0;
 }
 
+/* The consistent model's corrections fitted at every node, with fast terms
+   (slowform.h nfd).  The foreshortening makes the residual quadratic in the
+   vibration: the kinetic energy's u'^2, u u'' terms of the inextensible
+   beam (stated.h, the O(u^2) terms of T and V) give the pitch equation a
+   forcing at 2 omega_v (and its mean), and the gyroscopic c1 u' of
+   (38)-(39) one at omega_v; the vibration equation gets its own u u'',
+   u'^2 terms at 2 omega_v and 0.  The Green's function carries them in
+   eta (the correction at the nodes, exact there to the passes' convergence),
+   but the elements X_m, Y_m of a mode then oscillate at the difference of
+   the frequencies, which the polynomials of degree SV_SLOW_EDEG in s do not
+   follow: fitted as they were (fit_corrections), eta's velocity at Delta
+   theta was off by the fast part's 2 omega_v B (Case 6: 2e-3 in psi'), and
+   the continuity step (5) spread that over the whole slew as s^2 terms
+   (0.022 of the response over 1/12 orbit).  Here eta_m and eta_m' at every
+   node are fitted jointly (least squares, the velocity rows divided by
+   omega_v) by the slow basis W_m s^k {sin, cos} phi_m (cos alone for a slow
+   phase, as fit_corrections) and the fast one s^k {sin, cos}(j phi_v),
+   j = 1, 2 (pitch), 0, 2 (vibration), k <= SV_SLOW_FDEG: the forced response
+   of q_m'' + omega_m^2 q_m = rho_m to rho_m's harmonics of phi_v, whose
+   amplitudes vary with the slow vibration elements and mode shapes.
+   F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
+#define SV_SLOW_FDEG 8
+static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_error *err)
+{
+    static const int harm[2][SV_SLOW_NH] = {{1, 2}, {0, 2}};
+    const long nn = n * NGL;
+    const double h = T / (double)n, wref = fmax(F->omega0[1], F->omega1[1]);
+    F->nfd = SV_SLOW_FDEG + 1;
+    for (int m = 0; m < 2; m++) {
+        mode_basis bT;
+        basis_at(F, m, T, &bT);
+        const int slow = fabs(bT.ph[0]) < SV_SLOW_SLOWPHASE;
+        const int ns = (slow ? 1 : 2) * (SV_SLOW_EDEG + 1), nf = 2 * SV_SLOW_NH * (SV_SLOW_FDEG + 1);
+        const size_t rows = (size_t)(2 * nn), cols = (size_t)(ns + nf);
+        gsl_matrix *X = gsl_matrix_alloc(rows, cols), *cov = gsl_matrix_alloc(cols, cols);
+        gsl_vector *yv = gsl_vector_alloc(rows), *cv = gsl_vector_alloc(cols), *res = gsl_vector_alloc(rows);
+        gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(rows, cols);
+        int rc = -1;
+        if (X && cov && yv && cv && res && w) {
+            for (long kp = 0; kp < n; kp++)
+                for (int i = 0; i < NGL; i++) {
+                    const long node = kp * NGL + i;
+                    const double th = h * ((double)kp + gl_rule.xg[i]), sv = th / T;
+                    mode_basis b, bv;
+                    basis_at(F, m, th, &b);
+                    basis_trig(&b);
+                    basis_at(F, 1, th, &bv);
+                    size_t c = 0, r0 = (size_t)(2 * node), r1 = r0 + 1;
+                    double p = 1, dp = 0; /* s^k and its theta-derivative */
+                    for (int k = 0; k <= SV_SLOW_EDEG; k++) {
+                        /* W s^k sin phi, W s^k cos phi */
+                        const double g = b.W[0] * p, dg = b.W[1] * p + b.W[0] * dp;
+                        if (!slow) {
+                            gsl_matrix_set(X, r0, c, g * b.sn);
+                            gsl_matrix_set(X, r1, c++, (dg * b.sn + g * b.ph[1] * b.cs) / wref);
+                        }
+                        gsl_matrix_set(X, r0, c, g * b.cs);
+                        gsl_matrix_set(X, r1, c++, (dg * b.cs - g * b.ph[1] * b.sn) / wref);
+                        dp = (double)(k + 1) * p / T;
+                        p *= sv;
+                    }
+                    for (int hh = 0; hh < SV_SLOW_NH; hh++) {
+                        const double j = harm[m][hh], P = j * bv.ph[0], dP = j * bv.ph[1];
+                        const double sn = sin(P), cs = cos(P);
+                        p = 1;
+                        dp = 0;
+                        for (int k = 0; k <= SV_SLOW_FDEG; k++) {
+                            gsl_matrix_set(X, r0, c, p * sn);
+                            gsl_matrix_set(X, r1, c++, (dp * sn + p * dP * cs) / wref);
+                            gsl_matrix_set(X, r0, c, p * cs);
+                            gsl_matrix_set(X, r1, c++, (dp * cs - p * dP * sn) / wref);
+                            dp = (double)(k + 1) * p / T;
+                            p *= sv;
+                        }
+                    }
+                    gsl_vector_set(yv, r0, eta[node * 6 + 3 * m]);
+                    gsl_vector_set(yv, r1, eta[node * 6 + 3 * m + 1] / wref);
+                }
+            double chi2;
+            size_t rank;
+            /* the j = 0 sine columns are zero: the truncated SVD drops them */
+            if (gsl_multifit_linear_tsvd(X, yv, 1e-13, cv, cov, &chi2, &rank, w) == 0 &&
+                gsl_multifit_linear_residuals(X, yv, cv, res) == 0) {
+                size_t c = 0;
+                for (int k = 0; k <= SV_SLOW_EDEG; k++) {
+                    if (!slow)
+                        F->S[m][k] += gsl_vector_get(cv, c++);
+                    F->C[m][k] += gsl_vector_get(cv, c++);
+                }
+                for (int hh = 0; hh < SV_SLOW_NH; hh++) {
+                    F->fj[m][hh] = harm[m][hh];
+                    for (int k = 0; k <= SV_SLOW_FDEG; k++) {
+                        F->fs[m][hh][k] = harm[m][hh] ? gsl_vector_get(cv, c) : 0;
+                        F->fc[m][hh][k] = gsl_vector_get(cv, c + 1);
+                        c += 2;
+                    }
+                }
+                double ef = 0;
+                for (long node = 0; node < nn; node++)
+                    ef = fmax(ef, fabs(gsl_vector_get(res, (size_t)(2 * node))));
+                F->fit_e[m] = ef;
+                rc = 0;
+            }
+        }
+        gsl_matrix_free(X); gsl_matrix_free(cov); gsl_vector_free(yv); gsl_vector_free(cv); gsl_vector_free(res);
+        gsl_multifit_linear_free(w);
+        if (rc)
+            return sv_fail(err, NULL, 0, "residual", "the fit of the corrections with fast terms failed");
+    }
+    return 0;
+}
+
 /* The residual's quadrature panels over the slew: four per period of the
    fastest frequency of the form (free, slew and forcing), at least 64. */
 static double residual_panels(const sv_solution *s, const sv_slowform *F)
@@ -411,6 +525,8 @@ static double residual_panels(const sv_solution *s, const sv_slowform *F)
 
 static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, double st[4], sv_error *err)
 {
+    const sv_closed_terms *row = sv_closed_terms_of(s->opts.model);
+    const int fast = row && row->fast;
     const double T = s->c.dtheta;
     const double np = residual_panels(s, F);
     if (!(np <= SV_SLOW_MAX_PANELS))
@@ -482,7 +598,7 @@ static int first_order(const sv_solution *s, const sv_exact *x, sv_slowform *F, 
         if (!gsl_finite(st[k]))
             rc = sv_fail(err, NULL, 0, "residual", "the corrected state at Delta theta is not finite");
     if (!rc)
-        rc = fit_corrections(F, T, n, sn, cx, cy, err);
+        rc = fast ? fit_nodes(F, T, n, eta, err) : fit_corrections(F, T, n, sn, cx, cy, err);
     F->ne = SV_SLOW_EDEG + 1;
     free(keep);
     free(buf);

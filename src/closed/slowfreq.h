@@ -25,7 +25,9 @@
  *     (Gauss-Legendre panels as (49)), iterated (Picard: up to SV_SLOW_PASSES
  *     passes, slowform.h; the first is the first-order correction; the
  *     passes kept and their corrections in sf.passes, sf.correction), gives
- *     S_m, C_m and the state at Dtheta;
+ *     S_m, C_m and the state at Dtheta (the consistent model: eta and
+ *     eta' at every node fitted with the fast terms of slowform.h nfd as
+ *     well, the harmonics of phi_v that the foreshortening forces);
  *  4. (52) from that state by sv_improved_after (afterslew.h, improved.h item 3: the
  *     gyroscopically forced part removed; the rates and constants of the
  *     invariant torus of the exact after-slew equations, improved_torus.h,

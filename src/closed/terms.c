@@ -38,6 +38,15 @@ int sv_quantity(const sv_solution *s, const char *name, double *v)
     if (!u && strcmp(ex, "psi") != 0) return -1;
     const sv_during *d = &s->d;
     const sv_after *a = &s->a;
+    if (mode[0] == 't') { /* (52)'s forced torus terms t1..t<nt> (butenin.h sv_after nt) */
+        int t = atoi(mode + 1) - 1, ui = u ? 1 : 0;
+        if (!after || t < 0 || t >= a->nt) return -1;
+        if (strcmp(slot, "amp") == 0) *v = a->ta[ui][t];
+        else if (strcmp(slot, "freq") == 0) *v = a->tw[t];
+        else if (strcmp(slot, "phase") == 0) *v = a->tg[ui][t];
+        else return -1;
+        return 0;
+    }
     if (mode[0] == 'f') {
         int i = atoi(mode + 1);
         if (after || i < 3 || i > 9) return -1;
@@ -128,6 +137,22 @@ int sv_terms(const sv_solution *s, int after, int is_u, int dec, sv_term out[SV_
                 continue;
         }
         out[n++] = t;
+    }
+    /* (52)'s forced torus terms (the consistent improved form) */
+    for (int k = 0; after && k < s->a.nt && n < SV_MAXTERMS; k++) {
+        memset(&t, 0, sizeof t);
+        snprintf(t.mode, sizeof t.mode, "t%d", (k + 1) % 100);
+        char base[24];
+        snprintf(base, sizeof base, "%s.%s.t%d", ph, ex, (k + 1) % 100);
+        snprintf(t.ncoef, sizeof t.ncoef, "%s.amp", base);
+        snprintf(t.nfreq, sizeof t.nfreq, "%s.freq", base);
+        snprintf(t.nphase, sizeof t.nphase, "%s.phase", base);
+        t.has_coef = t.has_sin = 1;
+        t.coef = q(s, t.ncoef);
+        t.freq = q(s, t.nfreq);
+        t.phase = q(s, t.nphase);
+        if (!rounds_to_zero(t.coef, dec))
+            out[n++] = t;
     }
     /* forced components i = 4..9 (i = 3 is in the constant) */
     if (!after) {

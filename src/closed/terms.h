@@ -6,7 +6,8 @@
  * constant.  Every number of a term has a stable name, e.g.
  *   during.psi.const  during.psi.p.slope  during.u.p.coef  during.psi.f4.amp
  *   after.psi.v.product  after.u.v.phase
- * (p = pitch mode, v = vibration mode, fI = forcing component I = 4..9).
+ * (p = pitch mode, v = vibration mode, fI = forcing component I = 4..9,
+ * tK = (52)'s forced torus term K of the consistent improved form).
  * sv_quantity maps a name to the computed value; it is the single source of
  * truth for both the paper-format printer and the checker. */
 #ifndef SV_TERMS_H
@@ -22,7 +23,7 @@ typedef struct {
     char ncoef[40], nslope[40], namp[40], nfreq[40], nphase[40];
 } sv_term;
 
-#define SV_MAXTERMS 12
+#define SV_MAXTERMS 32 /* const, two modes, six forced terms or SV_AFTER_NT torus terms */
 
 /* Terms of one expression (after = 0 during, 1 after; is_u = 0 psi, 1 u),
    dropping terms whose amplitude rounds to zero at `decimals`. */

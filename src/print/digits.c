@@ -55,6 +55,10 @@ static void slow_eval(const sv_solution *s, int dec, double th, double pu[2])
             F.S[m][k] = rnd10(F.S[m][k]);
             F.C[m][k] = rnd10(F.C[m][k]);
             F.shp[m][k] = rnd10(F.shp[m][k]);
+            for (int h = 0; h < SV_SLOW_NH; h++) {
+                F.fs[m][h][k] = rnd10(F.fs[m][h][k]);
+                F.fc[m][h][k] = rnd10(F.fc[m][h][k]);
+            }
         }
     double q[2][3], av[3], ap[3];
     sv_slowform_mode(&F, 0, th, q[0]);

@@ -63,13 +63,58 @@ static void poly(sv_buf *b, const double *c, int n, int st)
         sv_buf_puts(b, "0");
 }
 
-static void mode(sv_buf *b, int m, int st)
+static void mode_bare(sv_buf *b, int m, int st)
 {
     const char *md = m ? "v" : "p";
     if (st == 2)
         sv_buf_printf(b, "W_%s(s)\\left[S_%s(s)\\sin\\varphi_%s(s) + C_%s(s)\\cos\\varphi_%s(s)\\right]", md, md, md, md, md);
     else
         sv_buf_printf(b, "W_%s(s)[S_%s(s) sin %s_%s(s) + C_%s(s) cos %s_%s(s)]", md, md, PHI[st], md, md, PHI[st], md);
+}
+
+/* a mode, with its fast terms F_m(s) (slowform.h nfd) where it has them */
+static void mode(sv_buf *b, const sv_slowform *F, int m, int st)
+{
+    if (F->nfd == 0) {
+        mode_bare(b, m, st);
+        return;
+    }
+    sv_buf_puts(b, st == 2 ? "\\left\\{" : "{");
+    mode_bare(b, m, st);
+    sv_buf_printf(b, " + F_%s(s)%s", m ? "v" : "p", st == 2 ? "\\right\\}" : "}");
+}
+
+/* F_m(s) = sum_h B_mj(s) sin(j phi_v) + D_mj(s) cos(j phi_v), and its amplitudes */
+static void fast_rows(sv_buf *b, const sv_slowform *F, int m, int st, void (*pl)(sv_buf *, const double *, int, int),
+                      const char *eol)
+{
+    const char *md = m ? "v" : "p";
+    sv_buf_printf(b, "F_%s(s) = ", md);
+    for (int h = 0; h < SV_SLOW_NH; h++) {
+        const int j = F->fj[m][h];
+        char arg[32];
+        if (j == 1)
+            snprintf(arg, sizeof arg, "%s_v(s)", PHI[st]);
+        else
+            snprintf(arg, sizeof arg, "%d%s%s_v(s)", j, st == 2 ? "\\," : "", PHI[st]);
+        if (j == 0)
+            sv_buf_printf(b, "%sD_%s0(s)", h ? " + " : "", md);
+        else
+            sv_buf_printf(b, "%sB_%s%d(s) %s %s + D_%s%d(s) %s %s", h ? " + " : "", md, j, st == 2 ? "\\sin" : "sin", arg,
+                          md, j, st == 2 ? "\\cos" : "cos", arg);
+    }
+    sv_buf_puts(b, eol);
+    for (int h = 0; h < SV_SLOW_NH; h++) {
+        const int j = F->fj[m][h];
+        if (j != 0) {
+            sv_buf_printf(b, "B_%s%d(s) = ", md, j);
+            pl(b, F->fs[m][h], F->nfd, st);
+            sv_buf_puts(b, eol);
+        }
+        sv_buf_printf(b, "D_%s%d(s) = ", md, j);
+        pl(b, F->fc[m][h], F->nfd, st);
+        sv_buf_puts(b, eol);
+    }
 }
 
 static void expression(sv_buf *b, const sv_solution *s, int is_u, int st, int dec)
@@ -93,7 +138,7 @@ static void expression(sv_buf *b, const sv_solution *s, int is_u, int st, int de
             static const char *const AL[3] = {"α", "alpha", "\\alpha"};
             sv_buf_puts(b, first ? "" : " + ");
             sv_buf_printf(b, "%s_%s(s)%s", AL[st], is_u ? "v" : "p", st == 1 ? "*" : (st == 2 ? "\\," : " "));
-            mode(b, m, st);
+            mode(b, F, m, st);
             first = 0;
             tex_break(b, st, &line);
             continue;
@@ -105,7 +150,7 @@ static void expression(sv_buf *b, const sv_solution *s, int is_u, int st, int de
             numd(b, fabs(k), dec);
             sv_buf_puts(b, st == 1 ? "*" : (st == 2 ? "\\," : " "));
         }
-        mode(b, m, st);
+        mode(b, F, m, st);
         first = 0;
         tex_break(b, st, &line);
     }
@@ -157,9 +202,11 @@ void sv_slow_print(sv_buf *b, const sv_solution *s, int st, int dec)
             else
                 sv_buf_printf(b, rows[r].name, md);
             poly(b, rows[r].c, rows[r].n, st);
-            sv_buf_puts(b, m == 1 && r == 3 && F->nsh == 0 ? "\n" : eol);
+            sv_buf_puts(b, m == 1 && r == 3 && F->nsh == 0 && F->nfd == 0 ? "\n" : eol);
         }
     }
+    for (int m = 0; m < 2 && F->nfd > 0; m++)
+        fast_rows(b, F, m, st, poly, eol);
     if (F->nsh > 0) {
         static const char *const AL[3] = {"α", "alpha", "\\alpha"};
         sv_buf_printf(b, "%s_p(s) = ", AL[st]);
@@ -200,6 +247,18 @@ void sv_slow_json(sv_buf *b, const sv_solution *s)
         snprintf(k, sizeof k, "W_%s", md); jarr(b, k, F->w[m], F->nw);
         snprintf(k, sizeof k, "S_%s", md); jarr(b, k, F->S[m], F->ne);
         snprintf(k, sizeof k, "C_%s", md); jarr(b, k, F->C[m], F->ne);
+        sv_buf_puts(b, "\n    ");
+    }
+    if (F->nfd > 0) {
+        /* the fast terms (slowform.h): per mode, harmonic j of phi_v, B (sin), D (cos) */
+        for (int m = 0; m < 2; m++)
+            for (int h = 0; h < SV_SLOW_NH; h++) {
+                char k[24];
+                snprintf(k, sizeof k, "B_%s%d", m ? "v" : "p", F->fj[m][h]);
+                jarr(b, k, F->fs[m][h], F->nfd);
+                snprintf(k, sizeof k, "D_%s%d", m ? "v" : "p", F->fj[m][h]);
+                jarr(b, k, F->fc[m][h], F->nfd);
+            }
         sv_buf_puts(b, "\n    ");
     }
     if (F->nsh > 0) {
