@@ -220,8 +220,8 @@ def numbers(d):
     return '\n'.join('\\newcommand{\\%s}{%s}' % (k, v) for k, v in m.items()) + '\n'
 
 
-VARIANT_TEXT = {'case1': 'Case 1', 'slew7': "Case 7's slew", 'slew8': "Case 8's slew",
-                'stiff': '$r_v=120$', 'slew8stiff': "Case 8's slew, $r_v{=}120$"}
+VARIANT_TEXT = {'case1': 'Case 1', 'slew7': "with Case 7's slew", 'slew8': "with Case 8's slew",
+                'stiff': 'with a stiffer beam', 'slew8stiff': 'with both'}
 
 
 def measures(d):
@@ -229,11 +229,11 @@ def measures(d):
     K11), (b) the printed forms of Cases 1-4 against (12)-(15) (P1, P2), (c) Case 8's pitch error
     growing with time (C8c)"""
     deg = lambda x: '%.0f' % (x * 180 / 3.141592653589793)
-    a = [r'\begin{tabular}[t]{@{}lrrrrr@{}}\multicolumn{6}{@{}l}{(a) responses from rest (K3, K5, K11)}\\\toprule',
-         r'Case 1 with & $\Delta\alpha$ & $\Delta\theta$ & $|\psi|_{\rm slew}$ & $|u|_{\rm slew}$ & $|u|_{1/12}$\\\midrule']
+    a = [r'\begin{tabular}[t]{@{}lrrrrrr@{}}\multicolumn{7}{@{}l}{(a) responses from rest (K3, K5, K11)}\\\toprule',
+         r'from rest & $\Delta\alpha$ & $\Delta\theta$ & $r_v$ & $|\psi|_{\rm slew}$ & $|u|_{\rm slew}$ & $|u|_{1/12}$\\\midrule']
     for r in read_tsv(os.path.join(d, 'response.tsv')):
-        a.append(r'%s & $%s^\circ$ & $%s^\circ$ & %s & %s & %s\\' % (
-            VARIANT_TEXT.get(r['name'], r['name']), deg(float(r['delta_alpha'])), deg(float(r['delta_theta'])),
+        a.append(r'%s & $%s^\circ$ & $%s^\circ$ & %.0f & %s & %s & %s\\' % (
+            VARIANT_TEXT.get(r['name'], r['name']), deg(float(r['delta_alpha'])), deg(float(r['delta_theta'])), float(r['r_v']),
             fix(float(r['psi_slew']), 4), fix(float(r['u_slew']), 4), fix(float(r['u_twelfth']), 4)))
     a.append(r'\bottomrule\end{tabular}')
     b = [r'\begin{tabular}[t]{@{}lrrrrr@{}}\multicolumn{6}{@{}l}{(b) Cases 1--4 against (12)--(15) (P1, P2)}\\\toprule',

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.." || exit 1
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . tests/lib.sh
-plan 46
+plan 47
 PY=$(test -x /usr/bin/python3 && echo /usr/bin/python3 || command -v python3)
 V="$PY scripts/claims_verdicts.py"
 if [ -f /work/shared/paper.txt ] || [ -f "${PAPER_TXT:-}" ]; then
@@ -146,3 +146,14 @@ want1=$(awk 'BEGIN {t = 0.5; printf "%.9f", -0.0798 + 0.0190 * sin(1.4431 * t + 
 got1=$(cd scripts && "$PY" -c 'from corrected_section import read_printed; print("%.9f" % read_printed("../paper/case1.printed")("after", "psi", 0.5))')
 [ "$want1" = "$got1" ] && ok "the printed Case 1 after-slew pitch at theta 0.5 evaluated as printed: $got1 (awk: $want1)" "issue 30.4 second route" \
     || bad "printed form evaluated" "issue 30.4" "$got1 vs $want1"
+# C8c's numbers in a table (Table t:clmeas c): Case 8's pitch error over spans growing from 0, the
+# last ratio the claim's own number (both from compare's JSON over 1/12 orbit and one orbit)
+"$S" compare cases/case8.ini --format json --to orbit -o "$T/data/claims/cmp_paper_orbit8.json" 2>/dev/null
+"$S" compare cases/case8.ini --format tsv --to orbit -o "$T/data/claims/growth8.tsv" 2>/dev/null
+"$PY" scripts/claims_tables.py measures "$T/data/claims" > "$T/meas.tex"
+$V --only C8c tsv paper/claims.tsv "$T" > "$T/c8c.tsv"
+c8=$(awk -F'\t' '$1 == "C8c" {printf "%.2f", $2}' "$T/c8c.tsv")
+last=$(grep '^ratio & ' "$T/meas.tex" | sed 's/\\\\$//' | awk -F' & ' '{print $NF}')
+[ -n "$c8" ] && [ "$last" = "$c8" ] && grep -q 'label{t:clmeas}' "$T/meas.tex" \
+    && ok "C8c's numbers in Table t:clmeas: the last ratio $last is the claim's number ($c8)" "issue 30.4 C8c" \
+    || bad "C8c in the table" "issue 30.4" "table '$last', claim '$c8'"
