@@ -685,7 +685,16 @@ $(R)/data/corrform%.tex: cases/case%.ini $(SV)
 $(R)/data/corrform%.json: cases/case%.ini $(SV)
 	@mkdir -p $(dir $@)
 	$(SV) solve $< --model derived --form improved --format json -o $@ 2>/dev/null
-$(R)/tex/appendixD.tex: $(CASES:%=$(R)/data/corrform%.tex) $(CASES:%=$(R)/data/corrform%.json) $(PCASES:%=paper/case%.printed) scripts/forms_appendix.py
+# the slow functions as Chebyshev coefficients (solve --format cheb, issue 30.6),
+# checked against analytic over the slew by scripts/cheb_eval.py ("worst bound")
+$(R)/data/corrcheb%.tsv: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --model derived --form improved --format cheb -o $@ 2>/dev/null
+$(R)/data/corrchebcheck%.txt: $(R)/data/corrcheb%.tsv cases/case%.ini scripts/cheb_eval.py
+	$(SV) analytic cases/case$*.ini --model derived --form improved --to slew --points 301 -o $@.an 2>/dev/null
+	$(PY) scripts/cheb_eval.py $< $@.an > $@.tmp && mv $@.tmp $@ && rm -f $@.an
+$(R)/tex/appendixD.tex: $(CASES:%=$(R)/data/corrform%.tex) $(CASES:%=$(R)/data/corrform%.json) $(PCASES:%=paper/case%.printed) scripts/forms_appendix.py \
+    $(CASES:%=$(R)/data/corrcheb%.tsv) $(CASES:%=$(R)/data/corrchebcheck%.txt)
 	@mkdir -p $(dir $@)
 	$(PY) scripts/forms_appendix.py $(R)/data > $@.tmp && mv $@.tmp $@
 # Exercise 7's hand-over numbers from the program (scripts/report_tables.py handover)

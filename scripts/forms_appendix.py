@@ -11,9 +11,12 @@ Cases 1-4, paper/caseK.printed; writes LaTeX to stdout:
     slowly varying free modes written P(s) and V(s) (defined once in the
     appendix) and the terms re-broken for half the page width; for Cases 1-4
     beside it the paper's printed form (the transcription, theta as t);
-  - one table (t:corrcoef) of the polynomial coefficients of phi_m, W_m, S_m,
-    C_m and of the mode shapes alpha_p(s), alpha_v(s) of every case, each with the 10 significant digits `solve --format
-    tex` prints (so nothing is lost against writing every form out).
+  - one table (t:corrcoef, t:corrcoefb) of the Chebyshev coefficients of
+    phi_m, W_m, S_m, C_m and of the mode shapes alpha_p(s), alpha_v(s) of every
+    case, as `solve --format cheb` prints them (DIR/corrchebK.tsv): small,
+    decaying numbers a reader can check (the monomial coefficients cancel),
+    with the largest difference from `analytic` of those printed numbers
+    (DIR/corrchebcheckK.txt, scripts/cheb_eval.py: "worst bound").
 A case whose slow form did not converge (no "slow" in the JSON: the paper's
 form is kept) gets its lines only and no table row.  Standard library."""
 import json
@@ -23,10 +26,6 @@ import sys
 
 P_TEX = r'W_p(s)\left[S_p(s)\sin\varphi_p(s) + C_p(s)\cos\varphi_p(s)\right]'
 V_TEX = r'W_v(s)\left[S_v(s)\sin\varphi_v(s) + C_v(s)\cos\varphi_v(s)\right]'
-FUNCS = [('phi_p', r'\varphi_p'), ('W_p', r'W_p'), ('S_p', r'S_p'), ('C_p', r'C_p'),
-         ('phi_v', r'\varphi_v'), ('W_v', r'W_v'), ('S_v', r'S_v'), ('C_v', r'C_v'),
-         ('alpha_p_s', r'\alpha_p'), ('alpha_v_s', r'\alpha_v')]
-
 
 def split_top(expr, seps):
     """Split expr at the separators (' + ', ' - ') outside brackets; keep the sign with each term."""
@@ -145,41 +144,69 @@ def verbatim_block(eqs, width):
     return '\n'.join(L)
 
 
-def coef(x):
-    if x == 0:
-        return ''
-    m = re.match(r'(-?[0-9.]+)e([-+]\d+)$', '%.10g' % x)
-    if m:
-        return r'$%s{\cdot}10^{%d}$' % (m.group(1), int(m.group(2)))
-    return '$%s$' % ('%.10g' % x)
+CHEB_ROWS = [('phi_p', r'\varphi_p'), ('W_p', r'W_p'), ('S_p', r'S_p'), ('C_p', r'C_p'),
+             ('phi_v', r'\varphi_v'), ('W_v', r'W_v'), ('S_v', r'S_v'), ('C_v', r'C_v'),
+             ('alpha_p', r'\alpha_p'), ('alpha_v', r'\alpha_v')]
 
 
-def table(slows):
-    """The coefficients in two sideways tables (Cases 1-4, 5-8), so that each
-    fits the page box in a legible size."""
-    deg = max(len(s[k]) for s in slows.values() for k, _ in FUNCS)
-    items = sorted(slows.items())
+def read_cheb(path):
+    """{function: [a_k as printed]} and the decimals of `solve --format cheb`."""
+    rows, dec = {}, None
+    for line in open(path, encoding='utf-8'):
+        if line.startswith('#'):
+            if 'gsl_cheb, ' in line:
+                dec = int(line.split('gsl_cheb, ')[1].split()[0])
+            continue
+        f = line.rstrip('\n').split('\t')
+        if f[0] not in ('const', 'forced'):
+            rows[f[0]] = f[1:]
+    return rows, dec
+
+
+def cell(x):
+    """A printed coefficient in math mode, its minus a minus sign."""
+    return '$%s$' % x
+
+
+def sci(x):
+    m, e = ('%.1e' % x).split('e')
+    return r'$%s\times10^{%d}$' % (m, int(e))
+
+
+def table(chebs, checks):
+    """The Chebyshev coefficients, as the program prints them, in two sideways
+    tables (Cases 1-4, 5-8) at 8 pt."""
+    deg = max(len(r[k]) for r, _ in chebs.values() for k, _ in CHEB_ROWS if k in r)
+    dec = next(iter(chebs.values()))[1]
+    items = sorted(chebs.items())
+    worst, bound = sci(max(w for w, b in checks)), sci(max(b for w, b in checks))
     L = []
     for part, chunk in enumerate((items[:4], items[4:])):
         if not chunk:
             continue
         first, last = chunk[0][0], chunk[-1][0]
-        L += [r'\begin{sidewaystable}\centering\fontsize{6.4}{7.6}\selectfont\setlength{\tabcolsep}{1.6pt}',
-              r'\caption[The corrected closed forms: coefficients, Cases %d--%d]{' % (first, last) +
-              r'The corrected closed forms of Appendix~\ref{a:corrected}, Cases %d--%d: the coefficient of $s^k$, $s=\theta/\Delta\theta$, ' % (first, last) +
-              r'in the phase $\varphi_m(s)$, the amplitude $W_m(s)$ and the forced parts $S_m(s)$, $C_m(s)$ of the '
-              r'slowly varying free modes $m=p,v$ and their shapes $\alpha_p(s)$, $\alpha_v(s)$ (Section~\ref{s:slowfreq}), with the 10 significant digits '
-              r'\cmd{slewvop solve cases/caseN.ini -{}-model derived -{}-form improved -{}-format tex} prints; blank: zero.}'
+        L += [r'\begin{sidewaystable}\centering\scriptsize\setlength{\tabcolsep}{2.2pt}',
+              r'\caption[The corrected closed forms: Chebyshev coefficients, Cases %d--%d]{' % (first, last) +
+              r'The corrected closed forms of Appendix~\ref{a:corrected}, Cases %d--%d: the slow functions as ' % (first, last) +
+              r'Chebyshev series, $f(s)=\sum_k a_kT_k(2s-1)$, $s=\theta/\Delta\theta$, $T_k(x)=\cos(k\arccos x)$: '
+              r'the phase $\varphi_m$, the amplitude $W_m$ and the forced parts $S_m$, $C_m$ of the slowly varying free '
+              r'modes $m=p,v$ and their shapes $\alpha_p$, $\alpha_v$ (Section~\ref{s:slowfreq}), as '
+              r'\cmd{slewvop solve cases/caseN.ini -{}-model derived -{}-form improved -{}-format cheb} prints them '
+              r'(GSL\textquotesingle s \cmd{gsl\_cheb}, %d decimals, each row to its last coefficient that does not round to zero). ' % dec +
+              r'See the coefficients fall off to a few units of the last decimal.  With the constants and forced terms '
+              r'at the same decimals (the last lines of that output) they give $\psi$, $u$ over the slew within %s of \cmd{analytic} '
+              r'in every case (the bound their rounding allows: %s; \cmd{scripts/cheb\_eval.py}, \cmd{tests/cli\_cheb.sh}).}' % (worst, bound)
               + (r'\label{t:corrcoef}' if part == 0 else r'\label{t:corrcoefb}'),
-              r'\resizebox{\linewidth}{!}{\begin{tabular}{ll' + 'r' * deg + '}\\toprule',
-              'case & & ' + ' & '.join('$s^{%d}$' % k for k in range(deg)) + r' \\\midrule']
-        for n, (k, s) in enumerate(chunk):
+              r'\begin{tabular}{ll' + 'r' * deg + '}\\toprule',
+              'case & & ' + ' & '.join('$a_{%d}$' % k for k in range(deg)) + r' \\\midrule']
+        for n, (k, (rows, _)) in enumerate(chunk):
             if n:
-                L.append(r'\addlinespace[2pt]')
-            for j, (key, sym) in enumerate(FUNCS):
-                c = s[key] + [0] * (deg - len(s[key]))
-                L.append(('%d' % k if j == 0 else '') + ' & $%s$ & ' % sym + ' & '.join(coef(x) for x in c) + r' \\')
-        L += [r'\bottomrule\end{tabular}}', r'\end{sidewaystable}']
+                L.append(r'\addlinespace[3pt]')
+            for j, (key, sym) in enumerate(CHEB_ROWS):
+                c = rows.get(key, [])
+                L.append(('%d' % k if j == 0 else '') + ' & $%s$ & ' % sym + ' & '.join(cell(x) for x in c)
+                         + ' & ' * (deg - len(c)) + r' \\')
+        L += [r'\bottomrule\end{tabular}', r'\end{sidewaystable}']
     return '\n'.join(L)
 
 
@@ -190,13 +217,14 @@ def main(argv):
     d = argv[1]
     out = ['% generated by scripts/forms_appendix.py from solve --model derived --form improved '
            '--format tex|json (Cases 1-8) and paper/caseN.printed (Cases 1-4)']
-    slows, cells = {}, []
+    chebs, checks, cells = {}, [], []
     for k in range(1, 9):
         tex = open(os.path.join(d, 'corrform%d.tex' % k), encoding='utf-8').read()
         js = json.load(open(os.path.join(d, 'corrform%d.json' % k)))
         slow = js['during'].get('slow')
         if slow:
-            slows[k] = slow
+            chebs[k] = read_cheb(os.path.join(d, 'corrcheb%d.tsv' % k))
+            checks.append([float(x) for x in open(os.path.join(d, 'corrchebcheck%d.txt' % k)).read().split()])
         T = js['inputs']['delta_theta']
         head = r'\textbf{Case %d}, corrected%s ($\Delta\theta=%s$):' % (
             k, '' if slow else r' (iteration not converged: the paper\'s form)', '%.4g' % T)
@@ -206,8 +234,8 @@ def main(argv):
         if k <= 4:
             pr = printed_eqs('paper/case%d.printed' % k)
             L.append(r'\noindent\begin{minipage}[t]{0.48\textwidth}\scriptsize\raggedright\tightdisplays')
-            L.append(r'\textbf{Case %d}, as printed (\cmd{paper/case%d.printed}):\tiny' % (k, k))
-            L.append(verbatim_block(pr, 68))
+            L.append(r'\textbf{Case %d}, as printed (\cmd{paper/case%d.printed}):' % (k, k))
+            L.append(verbatim_block(pr, 48))
             L.append(r'\end{minipage}\hfill\begin{minipage}[t]{0.50\textwidth}\scriptsize\raggedright\tightdisplays')
             L.append(head)
             L.append(block)
@@ -222,8 +250,8 @@ def main(argv):
             L.append(r'\end{minipage}')
         L.append(r'\par\smallskip')
     out.append('\n'.join(L))
-    if slows:
-        out.append(table(slows))
+    if chebs:
+        out.append(table(chebs, checks))
     print('\n'.join(out))
     return 0
 

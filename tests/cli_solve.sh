@@ -64,7 +64,7 @@ printf 'id\tkind\twhere\tcovers\tprinted\tused\tevidence\ttest\n' > "$T/empty.ts
 "$S" check cases/case1.ini paper/case1.printed --ledger "$T/empty.tsv" > "$T/c.tsv"; rc=$?
 [ "$rc" = 2 ] && grep -q "15 UNEXPLAINED" "$T/c.tsv" && ok "check without the ledger: 15 UNEXPLAINED, exit 2 (an error exits 1)" "check contract" || bad "check empty ledger" "check contract" "rc=$rc $(tail -1 "$T/c.tsv")"
 # errors
-expect_error "solve bad format" "solve: --format: 'xml' is not paper, json or tex" solve cases/case1.ini --format xml
+expect_error "solve bad format" "solve: --format: 'xml' is not paper, json, tex or cheb" solve cases/case1.ini --format xml
 expect_error "check missing printed file" "nope.printed: cannot open" check cases/case1.ini nope.printed
 printf '[during]\npsi = 0.1 sin(3.0θ + )\n' > "$T/bad.printed"
 expect_error "check malformed printed file" "$T/bad.printed:2: expected a number" check cases/case1.ini "$T/bad.printed"

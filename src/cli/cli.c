@@ -31,6 +31,7 @@
 #include "checks/inherit.h"
 #include "print/printer.h"
 #include "print/digits.h"
+#include "print/slowcheb.h"
 #include "studies/results.h"
 #include "numerics/rotbeam.h"
 #include "numerics/integrator.h"
@@ -769,6 +770,13 @@ static int cmd_solve(opts *o)
     /* the closed form's decimals: --digits, else the fewest from 4 that keep
        the printed text within 0.5 % of analytic (digits.h) */
     const int json = strcmp(o->format, "json") == 0;
+    if (strcmp(o->format, "cheb") == 0) { /* the corrected form's slow functions (slowcheb.h) */
+        if (!s.sf.on)
+            return usage(o, "--format cheb: the slow functions of the corrected form; needs --form improved%s%s",
+                         s.sf.off[0] ? " (" : "", s.sf.off[0] ? "its slow form was not built)" : "");
+        sv_slow_cheb(&b, &s, o->digits ? (int)o->digits : SV_CHEB_DECIMALS);
+        return finish(o, &b);
+    }
     const int dec = o->digits ? (int)o->digits : json ? 4 : sv_print_decimals(&s);
     if (json)
         sv_print_json(&b, &s, o->rad);
@@ -1278,7 +1286,7 @@ static const command commands[] = {
     {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
      NULL, SV_MODES_MAX, 0},
     {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form --constants --digits",
-     "paper json tex", 0, 0},
+     "paper json tex cheb", 0, 0},
     {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form --constants --tolerance",
      NULL, 0, 0},
     {"check", cmd_check, 2, "--radians --ledger -o --start --constants --scan --format --with-printed-rates --why",

@@ -58,7 +58,7 @@ static const char help_integrate[] =
     "                         u1 - u2 + u3 - u4\n";
 
 static const char help_solve[] =
-    "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex]\n"
+    "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex|cheb]\n"
     "         [--ascii] [--digits N] [-o FILE]\n"
     "\n"
     "Derives Butenin's variation-of-parameters solution (Sections 4-5): psi0\n"
@@ -78,6 +78,8 @@ static const char help_solve[] =
     "                  line of its own.  Cases 1-8 keep 4 (printed text within\n"
     "                  0.36 % in every model and form)\n"
     "  --format tex    coefficient tables and closed forms as LaTeX fragments\n"
+    "  --format cheb   --form improved: the slow functions as Chebyshev series\n"
+    "                  (gsl_cheb), constants, forced terms; TSV, 6 decimals\n"
     "  --radians       as for integrate (default paper)\n"
     "  --start velocity|derivative\n"
     "                  how the after-slew free amplitudes are read off (51) at\n"
