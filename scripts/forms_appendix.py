@@ -8,7 +8,7 @@ For k = 1..8 reads DIR/corrformK.tex and DIR/corrformK.json (`slewvop solve
 cases/caseK.ini --model derived --form improved --format tex|json`) and, for
 Cases 1-4, paper/caseK.printed; writes LaTeX to stdout:
   - per case the corrected closed form as the program prints it, with the
-    slowly varying free modes written P(s) and V(s) (defined once in the
+    slowly varying free modes written q_p(s) and q_v(s) (defined once in the
     appendix) and the terms re-broken for half the page width; for Cases 1-4
     beside it the paper's printed form (the transcription, theta as t);
   - one table (t:corrcoef, t:corrcoefb) of the Chebyshev coefficients of
@@ -90,7 +90,7 @@ def corrected_eqs(tex):
         elif line.startswith(r'\end{align'):
             cur = None
     for part in out:
-        out[part] = [(l, r.replace(P_TEX, 'P(s)').replace(V_TEX, 'V(s)').replace(r'\theta  ', r'\theta '))
+        out[part] = [(l, r.replace(P_TEX, 'q_p(s)').replace(V_TEX, 'q_v(s)').replace(r'\theta  ', r'\theta '))
                      for l, r in out[part]]
     return out
 

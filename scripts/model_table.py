@@ -193,7 +193,7 @@ def tex(rows):
     out.append(r'\newcommand{\mtdampmax}{%.0e}' % max(d['damp_' + m] for d in rows for m in MODELS))
     out.append(r'\begin{table}[ht]\centering\small')
     out.append(r'\caption[How much the gyroscopic terms $C$ move the after-slew frequencies]{How much the gyroscopic terms $C$ move the after-slew frequencies: $\omega$ of the'
-               r' first-order system with $C$ (\texttt{frequencies}) over $\omega$ of $\det(K-\omega^2M)=0$'
+               r' first-order system with $C$ (\texttt{frequencies}) over $\omega$ of $\det(\mathbf K-\omega^2\mathbf M)=0$'
                r' (\texttt{without\_c}), minus one, in units of $10^{-6}$.}\label{t:modelc}')
     out.append(r'\begin{tabular}{r rrr rrr}\toprule')
     out.append(r'& \multicolumn{3}{c}{$\omega_p^*$} & \multicolumn{3}{c}{$\omega_v^*$} \\')

@@ -44,7 +44,7 @@ bounds = [
     ("from the Jacobian of the exact (12)-(13)", 1e-6),  # forward differences, h ~ 1e-8
     ("the exact (13) at rest", 1e-10),                   # (30)-(31) are exact at rest
     ("the same for (12), the dropped", 1e-10),
-    ("|det(K - omega^2 M)|", 1e-12),                     # omega_p, omega_v roots of (41)
+    ("|det(C_K - omega^2 C_M)|", 1e-12),                 # omega_p, omega_v roots of (41)
     ("largest relative residual of the forced systems", 1e-12),
     ("largest difference of (40) at theta = 0", 1e-12),  # (48): (40) meets the initial state
     ("A'*_p, A'*_v", 1e-12),                             # the paper: they vanish after the slew

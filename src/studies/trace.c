@@ -21,7 +21,7 @@ typedef struct {
  * (psi0, omega_p, Dtheta, C13, ...) replaced, longest first. */
 static const char *const UNI[][2] = {
     {"psi''", "ψ″"}, {"alpha''", "α″"}, {"u''", "u″"}, {"u'", "u′"}, {"+-", "±"},
-    {"K - omega^2 M", "C_K − ω² C_M"}, {"K - omega_i^2 M", "C_K − ωᵢ² C_M"}, {"mean sin a", "mean(sin α)"}, {"mean cos a", "mean(cos α)"},
+    {"C_K - omega^2 C_M", "C_K − ω² C_M"}, {"C_K - omega_i^2 C_M", "C_K − ωᵢ² C_M"}, {"mean sin a", "mean(sin α)"}, {"mean cos a", "mean(cos α)"},
     {"omega3", "ω₃"}, {"omega4", "ω₄"}, {"omega5", "ω₅"}, {"omega6", "ω₆"}, {"omega7", "ω₇"}, {"omega8,9", "ω₈,₉"}, {"omega9", "ω₉"},
     {"F1,2", "F₁,₂"}, {"F3,4", "F₃,₄"}, {"int", "∫"}, {"mu_f", "μ_f"}, {"mu_g", "μ_g"}, {"A15", "A₁₅"}, {"A25", "A₂₅"},
     {"A'*_p", "A′*ₚ"}, {"A'*_v", "A′*ᵥ"}, {"D23*", "D₂₃*"}, {"A13*", "A₁₃*"}, {"A23*", "A₂₃*"},
@@ -432,8 +432,8 @@ static int trace_frequencies(tr *t, const sv_solution *s, sv_error *err)
     (void)err;
     double closest = HUGE_VAL;
     head(t, "(41)-(43), (48)", "natural frequencies and mode shapes",
-         "Roots of det(K - omega^2 M) = 0; alpha_v (corrected) and alpha_p are the cross components of the p and v modes.",
-         "Roots of $\\det(K-\\omega^2M)=0$; $\\alpha_v$ (corrected (43)) and $\\alpha_p$ are the cross components of the pitch and vibration modes.");
+         "Roots of det(C_K - omega^2 C_M) = 0; alpha_v (corrected) and alpha_p are the cross components of the p and v modes.",
+         "Roots of $\\det(\\mathbf C_K-\\omega^2\\mathbf C_M)=0$; $\\alpha_v$ (corrected (43)) and $\\alpha_p$ are the cross components of the pitch and vibration modes.");
     formula(t, "det(C_K - omega^2 C_M) = 0;  alpha_v = -(C23 - omega_p^2 C21)/(C24 - omega_p^2 C22),  "
                 "alpha_p = -(C14 - omega_v^2 C12)/(C13 - omega_v^2 C11),  Delta = (C11 C22 - C12 C21)(1 - alpha_p alpha_v)",
             "\\begin{gathered}\\det(\\mathbf C_K-\\omega^2\\mathbf C_M)=0,\\quad \\alpha_v=-\\frac{C_{23}-\\omega_p^2C_{21}}{C_{24}-\\omega_p^2C_{22}},\\quad "
@@ -441,8 +441,8 @@ static int trace_frequencies(tr *t, const sv_solution *s, sv_error *err)
     val(t, "omega_p", "\\omega_p", L->omega_p); val(t, "omega_v", "\\omega_v", L->omega_v);
     val(t, "alpha_p", "\\alpha_p", L->alpha_p); val(t, "alpha_v", "\\alpha_v", L->alpha_v);
     val(t, "Delta", "\\Delta", L->Delta);
-    check_lim(t, tex ? (t->explain ? "$|\\det(\\mathbf C_K-\\omega^2\\mathbf C_M)|$ at $\\omega_p$, $\\omega_v$ (relative)" : "$|\\det(K-\\omega^2M)|$ at $\\omega_p$, $\\omega_v$ (relative)")
-                      : (t->explain ? "|det(C_K - omega^2 C_M)| at omega_p, omega_v (relative)" : "|det(K - omega^2 M)| at omega_p, omega_v (relative)"),
+    check_lim(t, tex ? (t->explain ? "$|\\det(\\mathbf C_K-\\omega^2\\mathbf C_M)|$ at $\\omega_p$, $\\omega_v$ (relative)" : "$|\\det(\\mathbf C_K-\\omega^2\\mathbf C_M)|$ at $\\omega_p$, $\\omega_v$ (relative)")
+                      : (t->explain ? "|det(C_K - omega^2 C_M)| at omega_p, omega_v (relative)" : "|det(C_K - omega^2 C_M)| at omega_p, omega_v (relative)"),
           fmax(fabs(detKM(L, L->omega_p)) / detKM_scale(L, L->omega_p), fabs(detKM(L, L->omega_v)) / detKM_scale(L, L->omega_v)),
           1e-12, "roots");
     /* the rule and window of the resonance warning (validity.h): |omega_i| */
@@ -462,8 +462,8 @@ static int trace_forced(tr *t, const sv_solution *s, sv_error *err)
     const int tex = t->tex;
     sv_buf *b = t->b;
     (void)err;
-    head(t, "(44)-(45)", "forced amplitudes", "Each forcing component answers at its own frequency: (K - omega_i^2 M) A_i = D_i.",
-         "Each forcing component answers at its own frequency: $(K-\\omega_i^2M)A_i = D_i$ (Table~\\ref{t:trforced}).");
+    head(t, "(44)-(45)", "forced amplitudes", "Each forcing component answers at its own frequency: (C_K - omega_i^2 C_M) A_i = D_i.",
+         "Each forcing component answers at its own frequency: $(\\mathbf C_K-\\omega_i^2\\mathbf C_M)A_i = D_i$ (Table~\\ref{t:trforced}).");
     formula(t, "(C_K - omega_i^2 C_M)(A1i, A2i) = (D1i, D2i),  Delta_i = det(C_K - omega_i^2 C_M)",
             "(\\mathbf C_K-\\omega_i^2\\mathbf C_M)\\begin{pmatrix}A_{1i}\\\\A_{2i}\\end{pmatrix}=\\begin{pmatrix}D_{1i}\\\\D_{2i}\\end{pmatrix},"
             "\\qquad\\Delta_i=\\det(\\mathbf C_K-\\omega_i^2\\mathbf C_M)");
