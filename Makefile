@@ -378,7 +378,7 @@ $(R)/fig/cases%.tex: $(CASES:%=$(R)/data/case%.tsv) $(CASES:%=$(R)/data/slew%.tx
 	a=$$(echo $* | cut -c1); b=$$(echo $* | cut -c2); \
 	gnuplot -e "da='$(R)/data/case$$a.tsv'; db='$(R)/data/case$$b.tsv'; ka=$$a; kb=$$b; dta=$$(cat $(R)/data/slew$$a.txt); dtb=$$(cat $(R)/data/slew$$b.txt); out='$@'" figures/case.gp
 	$(call NORMPDF,$(@:.tex=.pdf))
-$(R)/fig/orbit.tex: $(PCASES:%=$(R)/data/orbit%.tsv) figures/orbit.gp | deps-report
+$(R)/fig/orbit.tex: $(PCASES:%=$(R)/data/orbit%.tsv) $(PCASES:%=$(R)/data/slew%.txt) figures/orbit.gp | deps-report
 	@mkdir -p $(dir $@)
 	gnuplot -e "dir='$(R)/data'; out='$@'" figures/orbit.gp
 	$(call NORMPDF,$(@:.tex=.pdf))

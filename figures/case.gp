@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# figures/case.gp -- the paper's Figs. 3-10, two cases side by side: pitch psi (top) and
-# vibration u (bottom) over 1/12 orbit; closed form (51)/(52) as lines, the numerical
-# integration of (12)-(15) as small dots, every `stride`-th of the 1201 points (300 dots
-# over 30 deg: at least 20 per vibration period, 28 in Cases 3-4 and 54 in Case 1;
-# tests/once_report.sh reads `stride` and checks it), the end of the slew dashed.
+# figures/case.gp -- the quantities of the paper's Figs. 3-10, two cases side by side: pitch
+# psi (top) and vibration u (bottom) over 1/12 orbit; the numerical integration of (12)-(15)
+# a wide light band through every `stride`-th of the 1201 points (stride 1: all of them,
+# over 50 per vibration period; tests/once_report.sh reads `stride` and checks >= 20), the
+# closed form (51)/(52) a thin dark line on top: where the line leaves the band, the closed
+# form fails (issue 30.7: dots, 300 of them, read as a second line); the end of the slew dashed.
 # Called as: gnuplot -e "da='A.tsv'; db='B.tsv'; ka=1; kb=2; dta=DEG; dtb=DEG; out='...tex'" figures/case.gp
 # data: `slewvop compare --format tsv` (theta psi_num psi_ana psi_lin u_num u_ana u_lin)
-stride = 4
+stride = 1
 set terminal cairolatex pdf size 16cm,8cm
 set output out
 set grid lc rgb '#dddddd'
@@ -21,7 +22,7 @@ tick(r) = (r/4 <= 0 ? 1 : (10**floor(log10(r/4)) * \
 set multiplot
 L = 0.10; W = 0.385; G = 0.105
 T = 0.93; H = 0.38; B = 0.12
-# no legend: the caption says lines, dots and dashes (nothing drawn over the curves)
+# no legend: the caption says band, line and dashes (nothing drawn over the curves)
 unset key
 set xtics nomirror; set ytics nomirror
 do for [c=0:1] {
@@ -35,15 +36,15 @@ do for [c=0:1] {
     set tmargin at screen T; set bmargin at screen T-H
     set ylabel '$\psi$ (rad)' offset 1,0
     unset xlabel; set format x ''; set format y '$%g$'
-    plot f using ($1*180/pi):3 with lines lw 1.5 lc rgb '#1f5fa8', \
-         f every stride using ($1*180/pi):2 with points pt 7 ps 0.15 lc rgb '#c0392b'
+    plot f every stride using ($1*180/pi):2 with lines lw 5 lc rgb '#f2b8b0', \
+         f using ($1*180/pi):3 with lines lw 1.1 lc rgb '#1f3f88'
     unset title
     stats f using 5 nooutput name 'U'
     set ytics tick(U_max - U_min)
     set tmargin at screen T-H-0.03; set bmargin at screen B
     set ylabel '$u$ (tip deflection$/l$)' offset 1,0
     set xlabel '$\theta$ (deg)' offset 0,0.3; set format x '%g'
-    plot f using ($1*180/pi):6 with lines lw 1.5 lc rgb '#1f5fa8', \
-         f every stride using ($1*180/pi):5 with points pt 7 ps 0.15 lc rgb '#c0392b'
+    plot f every stride using ($1*180/pi):5 with lines lw 5 lc rgb '#f2b8b0', \
+         f using ($1*180/pi):6 with lines lw 1.1 lc rgb '#1f3f88'
 }
 unset multiplot

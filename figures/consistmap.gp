@@ -8,7 +8,7 @@
 # Called as: gnuplot -e "data='...tsv'; out='...tex'; thr=0.05" figures/consistmap.gp
 set terminal cairolatex pdf size 16cm,7.2cm
 set output out
-set multiplot layout 1,2 margins 0.08,0.85,0.16,0.90 spacing 0.07,0
+set multiplot layout 1,2 margins 0.115,0.85,0.16,0.90 spacing 0.075,0
 set logscale xy
 set logscale cb
 set cbrange [1e-4:10]
@@ -18,7 +18,7 @@ set palette defined (0 '#440154', 1 '#482878', 2 '#3e4989', 3 '#31688e', 4 '#268
 set xrange [0.22:42]
 set yrange [3.6:1400]
 set xlabel '$\Delta\alpha/\Delta\theta$ (rad per rad of orbit)'
-set ylabel '$r_v$ (cycles/orbit)'
+set ylabel '$r_v$ (cycles/orbit)' offset 0.5,0
 set tics out
 set key off
 $cases << EOD
@@ -35,7 +35,7 @@ plot data using 1:2:(big($3)) with points pt 5 ps 1.85 lc palette, \
      $cases using 1:2 with points pt 3 ps 1.4 lw 3 lc rgb '#ffffff', \
      $cases using 1:2 with points pt 3 ps 1.4 lw 1 lc rgb '#000000'
 set title '\texttt{derived} against \texttt{consistent}'
-unset ylabel
+unset ylabel; set format y ''
 set colorbox user origin 0.87,0.16 size 0.025,0.74
 set cblabel '$\max|u_m-u_{\rm cons}|$ / half peak-to-peak' offset 1.0,0
 plot data using 1:2:(big($4)) with points pt 5 ps 1.85 lc palette, \

@@ -8,7 +8,7 @@ set terminal cairolatex pdf size 15cm,7.5cm
 set output out
 set logscale y
 set yrange [1:200]
-set xrange [0.4:8.7]
+set xrange [0.4:8.8]
 set xtics 1
 set xlabel 'case'
 set ylabel '$\omega$ (rad per rad of orbit)'
@@ -19,6 +19,6 @@ plot data using 1:4 with points pt 5 ps 1.6 lc rgb '#000000' title '$\omega_p$',
      data using 1:5 with points pt 4 ps 2.4 lw 2 lc rgb '#000000' title '$\omega_v$', \
      data using ($1-0.2):(sel($2,4,6) ? $3 : NaN) with points pt 2 ps 1.0 lw 1.5 lc rgb '#c0392b' title '$\omega_4=\omega_6$', \
      data using ($1-0.2):(sel($2,7,7) ? $3 : NaN) with points pt 3 ps 1.0 lw 1.5 lc rgb '#c0392b' title '$\omega_7$', \
-     data using ($1+0.22):(sel($2,5,5) ? $3 : NaN) with points pt 6 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_5$', \
-     data using ($1+0.22):(sel($2,8,8) ? $3 : NaN) with points pt 8 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_8$', \
-     data using ($1+0.22):(sel($2,9,9) ? $3 : NaN) with points pt 10 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_9$'
+     data using ($1+0.14):(sel($2,5,5) ? $3 : NaN) with points pt 6 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_5$', \
+     data using ($1+0.28):(sel($2,8,8) ? $3 : NaN) with points pt 8 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_8$', \
+     data using ($1+0.42):(sel($2,9,9) ? $3 : NaN) with points pt 10 ps 0.9 lw 1.5 lc rgb '#1f5fa8' title '$\omega_9$'

@@ -17,17 +17,18 @@ set xlabel '$\theta$ (rad)' offset 0,0.4
 set ylabel 'warm-up $A$' offset 1,0
 plot wu using 1:2 with lines lw 1.2 lc rgb '#c0392b' title 'numerical', \
      wu using 1:3 with lines lw 2 dt (6,3) lc rgb '#1f5fa8' title '(51)-form', \
-     wu using 1:4 with lines lw 2 lc rgb '#1f5fa8' title 'averaging'
+     wu using 1:4 with lines lw 2 lc rgb '#1a9850' title 'averaging'
 set key top left
 set ylabel 'warm-up $\gamma$ (rad)' offset 1,0
 plot wu using 1:5 with lines lw 1.2 lc rgb '#c0392b' notitle, \
      wu using 1:6 with lines lw 2 dt (6,3) lc rgb '#1f5fa8' notitle, \
-     wu using 1:7 with lines lw 2 lc rgb '#1f5fa8' notitle
+     wu using 1:7 with lines lw 2 lc rgb '#1a9850' notitle
 set xlabel '$\theta$ (deg), Case 1 during the slew' offset 0,0.4
 set ylabel 'Case 1 $A_v$' offset 1,0
-set key bottom left
+set key bottom right; set offsets 0, 0, 0, graph 0.35
 plot c1 using 1:6 with lines lw 1.2 lc rgb '#c0392b' title 'numerical', \
      c1 using 1:7 with lines lw 2 dt (6,3) lc rgb '#1f5fa8' title '(51)'
+set offsets 0, 0, 0, 0
 set ylabel 'Case 1 $\gamma_v$ (rad)' offset 1,0
 plot c1 using 1:8 with lines lw 1.2 lc rgb '#c0392b' notitle, \
      c1 using 1:9 with lines lw 2 dt (6,3) lc rgb '#1f5fa8' notitle

@@ -12,11 +12,11 @@ set xrange [0.78:0.80]
 set xtics 0.005
 set format x '%.3f'
 set grid lc rgb '#dddddd'
-set key at graph 0.98, graph 0.22 right samplen 2
+set key at graph 0.03, graph 0.62 left Left reverse samplen 2
 set yrange [184:211]
 set object 1 rect from lo, graph 0 to hi, graph 1 fc rgb '#fdd49e' fs solid 0.6 noborder behind
 set arrow 1 from 0.783, graph 0 to 0.783, graph 1 nohead dt 2 lc rgb '#555555'
 set label 1 'printed $0.7830$' at 0.7833, graph 0.93 left
-set label 2 'window' at hi, graph 0.45 left offset 0.3,0
+set label 2 'window' at hi, graph 0.95 left offset 0.3,0
 plot all using 1:2 with histeps lw 2 lc rgb '#2c7bb6' title '$\beta_1$ everywhere', \
-     mass using 1:2 with histeps lw 1.5 dt 3 lc rgb '#d7191c' title '$\beta_1$ in the mass matrix (22) only'
+     mass using 1:2 with histeps lw 1.5 dt 3 lc rgb '#d7191c' title '$\beta_1$ in (22) only'
