@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.." || exit 1
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . tests/lib.sh
-plan 47
+plan 48
 PY=$(test -x /usr/bin/python3 && echo /usr/bin/python3 || command -v python3)
 V="$PY scripts/claims_verdicts.py"
 if [ -f /work/shared/paper.txt ] || [ -f "${PAPER_TXT:-}" ]; then
@@ -157,3 +157,18 @@ last=$(grep '^ratio & ' "$T/meas.tex" | sed 's/\\\\$//' | awk -F' & ' '{print $N
 [ -n "$c8" ] && [ "$last" = "$c8" ] && grep -q 'label{t:clmeas}' "$T/meas.tex" \
     && ok "C8c's numbers in Table t:clmeas: the last ratio $last is the claim's number ($c8)" "issue 30.4 C8c" \
     || bad "C8c in the table" "issue 30.4" "table '$last', claim '$c8'"
+# S3's measure on (52) itself (analytic: constant amplitudes by construction): the split into the two
+# modes gives the closed form's A*_p, A*_v (solve JSON) at every point, no drift, no wobble
+mkdir -p "$T/an/data/claims"
+for k in 1 2 3 4 5 6 7 8; do
+    "$S" analytic cases/case$k.ini --to orbit --points 2001 -o "$T/an/data/claims/model_paper$k.tsv" 2>/dev/null
+    cp "$T/data/solve$k.json" "$T/an/data/"
+done
+"$PY" scripts/claims_response.py drift "$T/an" > "$T/an/drift.tsv"
+ap=$("$PY" -c 'import json,sys; d=json.load(open(sys.argv[1]))["after"]; print("%.6e %.6e" % (d["A_p"], d["A_v"]))' "$T/data/solve8.json")
+awk -v ap="$ap" 'BEGIN {split(ap, a, " ")} !/^#/ {d = $3 < 0 ? -$3 : $3; if (d > m) m = d; if ($4 > w) w = $4}
+    $1 == 8 && $2 == "p" {p = $5} $1 == 8 && $2 == "v" {v = $5}
+    END {ep = (p - a[1]) / a[1]; ev = (v - a[2]) / a[2]; if (ep < 0) ep = -ep; if (ev < 0) ev = -ev
+         exit !(NR == 17 && m < 1e-9 && w < 1e-9 && ep < 1e-5 && ev < 1e-5)}' "$T/an/drift.tsv" \
+    && ok "S3's amplitude split on (52) itself: no drift, no wobble (< 1e-9), Case 8's A*_p, A*_v ($ap) recovered" "issue 30.4 second route" \
+    || bad "S3 on (52)" "issue 30.4" "$(head -5 "$T/an/drift.tsv" | tr '\n' ' ') vs $ap"
