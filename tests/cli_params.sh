@@ -35,7 +35,7 @@ else bad "params json" "issue 11 section 5" "python check failed"; fi
 # a [physical] case solves like its nondimensional twin (r_v put in by hand)
 rv=$("$S" params cases/physical.ini --format json | "$PY" -c 'import json,sys; print("%.17g" % json.load(sys.stdin)["nondimensional"]["r_v"])')
 sed "s/^r_v = 60 .*/r_v = $rv/; s/^title = .*/title = A spacecraft in physical units: Case 1's slew at 500 km/" cases/case1.ini > "$T/twin.ini"
-"$S" solve cases/physical.ini --format json > "$T/a.json" 2>/dev/null; "$S" solve "$T/twin.ini" --format json > "$T/b.json" 2>/dev/null
+"$S" solve cases/physical.ini --format json --units nondim > "$T/a.json" 2>/dev/null; "$S" solve "$T/twin.ini" --format json > "$T/b.json" 2>/dev/null
 if "$PY" - "$T/a.json" "$T/b.json" <<'PYEOF'
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:3])

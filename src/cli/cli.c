@@ -43,6 +43,7 @@
 #include "studies/warmup.h"
 #include "studies/design.h"
 #include "studies/verdict.h"
+#include "studies/physout.h"
 #include <errno.h>
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_version.h>
@@ -540,6 +541,7 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     for (int i = 2; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            errno = 0;
             fputs(help_row(cmd)->text, stdout);
             return 2;
         }
@@ -689,10 +691,28 @@ static void cli_warn(sv_buf *held, const char *fmt, ...)
 /* the warnings of the closed form against the equations of --model (full:
    the derived closed form against the full model's equations), through
    cli_warn */
+/* units out (issue 28 item 2, physout.h): k for a [physical] case without
+   --units nondim, else NULL */
+static const sv_out_scale *units_out(const opts *o, const sv_case *c, sv_out_scale *k)
+{
+    return !o->nondim && sv_physical_scale(c, k) ? k : NULL;
+}
+
+/* " (X Hz)" of a frequency w per radian of theta with units out, else "" */
+static const char *hz_note(const sv_out_scale *k, double w, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    if (k)
+        snprintf(buf, n, " (%.6g %s)", sv_out(k, SV_OUT_HZ, w), sv_out_word(SV_OUT_HZ));
+    return buf;
+}
+
 static void print_warnings(const opts *o, const sv_solution *s, sv_buf *held, double end)
 {
     char w[8][256];
-    int n = sv_validity_warnings_span(s, o->model, end, w, 8); /* end: the span reported (0: none) */
+    sv_out_scale k;
+    /* end: the span reported (0: none); a [physical] case's frequencies in Hz too */
+    int n = sv_validity_warnings_units(s, o->model, end, units_out(o, &s->c, &k), w, 8);
     for (int i = 0; i < n; i++)
         cli_warn(held, "slewvop: warning: %s: %s\n", o->pos[0], w[i]);
 }
@@ -740,7 +760,11 @@ static int cmd_integrate(opts *o)
     } else {
         sv_buf b;
         sv_buf_init(&b);
-        sv_buf_modes_table(&b, t, y, (size_t)o->points, nm);
+        sv_out_scale k;
+        if (units_out(o, &c, &k))
+            sv_physout_state_table(&b, &k, t, y, (size_t)o->points, nm);
+        else
+            sv_buf_modes_table(&b, t, y, (size_t)o->points, nm);
         if (sv_buf_commit(&b, o->out, &e))
             rc = report(NULL, &e);
         else if (o->stats)
@@ -784,6 +808,9 @@ static int cmd_solve(opts *o)
         sv_print_tex(&b, &s, o->rad, dec);
     else
         sv_print_paper(&b, &s, o->rad, o->ascii, dec);
+    sv_out_scale k;
+    if (units_out(o, &c, &k))
+        sv_physout_solve(&b, &k, &s, json ? SV_PHYS_JSON : strcmp(o->format, "tex") == 0 ? SV_PHYS_TEX : SV_PHYS_TEXT);
     return finish(o, &b);
 }
 
@@ -812,7 +839,11 @@ static int cmd_analytic(opts *o)
     }
     sv_buf b;
     sv_buf_init(&b);
-    sv_buf_state_table(&b, t, y, (size_t)o->points);
+    sv_out_scale k;
+    if (units_out(o, &c, &k))
+        sv_physout_state_table(&b, &k, t, yv, (size_t)o->points, 1);
+    else
+        sv_buf_state_table(&b, t, y, (size_t)o->points);
     free(t);
     free(y);
     return finish(o, &b);
@@ -931,19 +962,24 @@ static int compare_one(opts *o, const sv_case *c, sv_buf *b, sv_buf *held)
     if (resolve_end(o, c, &end))
         return 1;
     print_warnings(o, &s, held, end); /* over the span it reports (issue 26.8) */
+    sv_out_scale ks;
+    const sv_out_scale *k = units_out(o, c, &ks);
+    char hz[48];
     /* enough points for the fastest component, unless --points says otherwise */
     long need = sv_compare_points(&s, end, 2);
     if (!o->points) {
         int capped = 0;
         o->points = sv_compare_points_capped(&s, end, 2001, &capped);
         if (capped) /* issue 26.2: Delta theta = 1e-6 rad asked for 11.3 million */
-            cli_warn(held, "slewvop: warning: %s: the fastest component (omega = %.6g) needs %ld points over the span "
+            cli_warn(held, "slewvop: warning: %s: the fastest component (omega = %.6g%s) needs %ld points over the span "
                            "for %d per period; capped at %d (--points N samples more or fewer)\n",
-                     o->pos[0], sv_fastest_frequency(&s, end), need, SV_POINTS_PER_PERIOD, SV_COMPARE_MAX_POINTS);
+                     o->pos[0], sv_fastest_frequency(&s, end), hz_note(k, sv_fastest_frequency(&s, end), hz, sizeof hz),
+                     need, SV_POINTS_PER_PERIOD, SV_COMPARE_MAX_POINTS);
     } else if (o->points < need)
         cli_warn(held, "slewvop: warning: %s: --points %ld is too coarse: fewer than %d points per period of the "
-                       "fastest component (omega = %.6g); %ld would resolve it\n",
-                 o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end), need);
+                       "fastest component (omega = %.6g%s); %ld would resolve it\n",
+                 o->pos[0], o->points, SV_POINTS_PER_PERIOD, sv_fastest_frequency(&s, end),
+                 hz_note(k, sv_fastest_frequency(&s, end), hz, sizeof hz), need);
     sv_integ_opts io = {.stepper = o->stepper, .tol = o->tol, .max_steps = 0, .model = o->model};
     sv_comparison cmp;
     sv_error e;
@@ -952,7 +988,9 @@ static int compare_one(opts *o, const sv_case *c, sv_buf *b, sv_buf *held)
                             &cmp, &e))
         return report(o->pos[0], &e);
     size_t at = b->len;
-    sv_results_compare(b, f, o->pos[0], c->title[0] ? c->title : o->pos[0], end, o->points, &cmp, c->consts.set);
+    sv_results_compare(b, f, o->pos[0], c->title[0] ? c->title : o->pos[0], end, o->points, &cmp, c->consts.set, k);
+    if (k) /* units out before the verdict, which stays the last line */
+        sv_physout_compare(b, f, k, end, &cmp, at);
     if (c->phys.given || o->tolerance > 0) { /* the verdict line (verdict.h) */
         sv_solve_opts so = so_of(o);
         add_verdict(o, c, &so, &io, end, &cmp, f, b, at, held);
@@ -1155,9 +1193,9 @@ static int cmd_frequencies(opts *o)
     sv_results_frequencies(&b, strcmp(o->format, "json") == 0, o->pos[0], o->model, &r.lin, r.has_cf ? &r.cf : NULL,
                            r.modes.dof ? &r.modes : NULL);
     if (c.phys.given && !o->nondim) { /* units out (issue 28): rad/s, Hz, s, deg, m */
-        sv_physical_derived d;
-        sv_physical_derive(&c.phys, &d);
-        sv_results_frequencies_physical(&b, strcmp(o->format, "json") == 0, d.Omega, d.tip_per_u, &r.lin);
+        sv_out_scale k;
+        sv_physical_scale(&c, &k);
+        sv_results_frequencies_physical(&b, strcmp(o->format, "json") == 0, &k, &r.lin);
     }
     return finish(o, &b);
 }
@@ -1283,15 +1321,15 @@ static int cmd_rotating_beam(opts *o)
 /* ---- the commands table ---- */
 
 static const command commands[] = {
-    {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes",
+    {"integrate", cmd_integrate, 1, "--radians --to --points --tol --stepper -o --stats --max-steps --model --modes --units",
      NULL, SV_MODES_MAX, 0},
-    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form --constants --digits",
+    {"solve", cmd_solve, 1, "--radians --format --ascii -o --start --model --form --constants --digits --units",
      "paper json tex cheb", 0, 0},
-    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form --constants --tolerance",
+    {"analytic", cmd_analytic, 1, "--radians --to --points --linear -o --start --model --form --constants --tolerance --units",
      NULL, 0, 0},
     {"check", cmd_check, 2, "--radians --ledger -o --start --constants --scan --format --with-printed-rates --why",
      "tsv json", 0, 0},
-    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --closed-model --form --handover --constants --tolerance",
+    {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --closed-model --form --handover --constants --tolerance --units",
      "text json tsv", 0, 1},
     {"budget", cmd_budget, 1, "--radians --to --tol --stepper --format -o --model --closed-model",
      "text json", 0, 0},
@@ -1326,10 +1364,11 @@ static void main_help(FILE *f)
    one line and exit 1, not a silent exit 0 */
 static int help_written(void)
 {
+    const int during = errno; /* a text longer than stdout's buffer fails while it is written (errno cleared before) */
     errno = 0;
     if (fflush(stdout) == 0 && !ferror(stdout))
         return 0;
-    fprintf(stderr, "slewvop: write error on standard output: %s\n", strerror(errno ? errno : EIO));
+    fprintf(stderr, "slewvop: write error on standard output: %s\n", strerror(errno ? errno : during ? during : EIO));
     return 1;
 }
 
@@ -1339,9 +1378,9 @@ int sv_cli_main(int argc, char **argv)
     if (argc < 2)
         return main_help(stderr), 1;
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0)
-        return main_help(stdout), help_written();
+        return errno = 0, main_help(stdout), help_written();
     if (strcmp(argv[1], "--version") == 0)
-        return printf("slewvop %s (GSL %s)\n", SV_VERSION, gsl_version), help_written();
+        return errno = 0, printf("slewvop %s (GSL %s)\n", SV_VERSION, gsl_version), help_written();
     for (const command *c = commands; c->name; c++)
         if (strcmp(c->name, argv[1]) == 0) {
             opts o;

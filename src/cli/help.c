@@ -55,7 +55,14 @@ static const char help_integrate[] =
     "  --modes N              cantilever modes of --model full|consistent, 1..4 (default 1);\n"
     "                         columns '# theta psi dpsi u1 du1 u2 du2 ...' (N > 1;\n"
     "                         modes 2..N start at rest); tip deflection/l =\n"
-    "                         u1 - u2 + u3 - u4\n";
+    "                         u1 - u2 + u3 - u4\n"
+    "  --units physical|nondim\n"
+    "                         a [physical] case also gives the columns t_s psi_deg\n"
+    "                         dpsi_deg_s tip_m dtip_m_s after these: the time\n"
+    "                         theta/Omega, the pitch in deg and deg/s, the tip\n"
+    "                         deflection l u in m and m/s (with --modes N > 1:\n"
+    "                         t_s psi_deg dpsi_deg_s); default physical; nondim:\n"
+    "                         the nondimensional columns alone\n";
 
 static const char help_solve[] =
     "usage: slewvop solve CASE.ini [--radians paper|exact] [--format paper|json|tex|cheb]\n"
@@ -120,7 +127,16 @@ static const char help_solve[] =
     "                  compare, trace, sweep (the exact equations too);\n"
     "                  --model paper only (derived, full and consistent compute\n"
     "                  their constants from the mode shape).\n"
-    "  -o FILE         write FILE atomically instead of stdout\n";
+    "  -o FILE         write FILE atomically instead of stdout\n"
+    "  --units physical|nondim\n"
+    "                  a [physical] case also gives, after the closed form, the\n"
+    "                  slew's duration in s, each phase's frequencies in rad/s\n"
+    "                  and Hz, its pitch constant in deg and tip constant l u in\n"
+    "                  m, and after the slew the pitch amplitude in deg and the\n"
+    "                  tip amplitude in m (JSON \"physical\": delta_theta_s,\n"
+    "                  during/after {omega_v_hz, psi_const_deg, tip_const_m,\n"
+    "                  ...}); warnings quote frequencies in Hz too; default\n"
+    "                  physical; nondim: the nondimensional output alone\n";
 
 static const char help_analytic[] =
     "usage: slewvop analytic CASE.ini [--radians paper|exact] [--to END] [--points N]\n"
@@ -136,7 +152,12 @@ static const char help_analytic[] =
     "  --tolerance T          the verdict line on stderr: the closed form's\n"
     "                         estimated error (validity.h) against T (a fraction\n"
     "                         or 5%; default 5 %), and a better model or form\n"
-    "                         when one is; always for a [physical] case\n";
+    "                         when one is; always for a [physical] case\n"
+    "  --units physical|nondim\n"
+    "                  a [physical] case also gives the columns t_s psi_deg\n"
+    "                  dpsi_deg_s tip_m dtip_m_s after these (time theta/Omega,\n"
+    "                  pitch in deg and deg/s, tip deflection l u in m and m/s);\n"
+    "                  default physical; nondim: the nondimensional columns alone\n";
 
 static const char help_check[] =
     "usage: slewvop check CASE.ini PRINTED [--radians paper|exact] [--ledger FILE]\n"
@@ -231,7 +252,14 @@ static const char help_compare[] =
     "                  figure; always for a [physical] case\n"
     "Several case files (--format json only): one JSON array of their objects, in\n"
     "order, each computed as if alone (its own default N; its warnings name it on\n"
-    "stderr); an error in any of them is its one line, exit 1 and no output.\n";
+    "stderr); an error in any of them is its one line, exit 1 and no output.\n"
+    "  --units physical|nondim\n"
+    "                  a [physical] case also gives the error rows in deg and m\n"
+    "                  (text: a table before the verdict; JSON \"physical\":\n"
+    "                  end_s, psi_deg, tip_m, linear; TSV: the columns t_s\n"
+    "                  psi_num_deg psi_ana_deg psi_lin_deg tip_num_m tip_ana_m\n"
+    "                  tip_lin_m after the seven); warnings quote frequencies in\n"
+    "                  Hz too; default physical; nondim: as before\n";
 
 static const char help_budget[] =
     "usage: slewvop budget CASE.ini [--radians paper|exact] [--to END] [--tol T]\n"

@@ -42,6 +42,18 @@ void sv_physical_derive(const sv_physical *p, sv_physical_derived *d)
     d->tip_per_u = p->l;
 }
 
+int sv_physical_scale(const sv_case *c, sv_out_scale *k)
+{
+    k->Omega = k->l = 0;
+    if (!c->phys.given)
+        return 0;
+    sv_physical_derived d;
+    sv_physical_derive(&c->phys, &d);
+    k->Omega = d.Omega;
+    k->l = d.tip_per_u;
+    return 1;
+}
+
 int sv_inertia_triangle(const double J[3], const char *unit, int *bad, char *why, size_t n)
 {
     for (int i = 0; i < 3; i++) {

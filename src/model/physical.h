@@ -25,6 +25,7 @@
 #define SV_PHYSICAL_H
 
 #include "params.h"
+#include "units.h"
 #include <stddef.h>
 
 #define SV_MU_EARTH 3.986004418e14 /* m^3 s^-2 (IERS 2010 / WGS 84) */
@@ -57,5 +58,9 @@ int sv_physical_to_case(const sv_physical *p, sv_case *c, sv_physical_derived *d
 
 /* The derived quantities of a case read from [physical] (c->phys.given). */
 void sv_physical_derive(const sv_physical *p, sv_physical_derived *d);
+
+/* The scale of units out (units.h) of case c: 1 and *k (Omega, l) for a
+   [physical] case, else 0 and *k zero. */
+int sv_physical_scale(const sv_case *c, sv_out_scale *k);
 
 #endif

@@ -67,3 +67,48 @@ int sv_rate_unit(const char *word, double x, double *rad_per_s)
         return -1;
     return 0;
 }
+
+/* units out: value = x Omega^omega l^length mul / div, or for a period
+   mul / (x Omega^omega) (units.h) */
+typedef struct {
+    sv_out_unit unit;
+    const char *suffix, *word;
+    int omega, length; /* powers of Omega and l: -1, 0 or 1 */
+    double mul, div;
+    int reciprocal;
+} out_row;
+
+static const out_row out_rows[] = {
+    {SV_OUT_S, "_s", "s", -1, 0, 1, 1, 0},
+    {SV_OUT_PERIOD_S, "_s", "s", 1, 0, 2 * M_PI, 1, 1},
+    {SV_OUT_RAD_S, "_rad_s", "rad/s", 1, 0, 1, 1, 0},
+    {SV_OUT_HZ, "_hz", "Hz", 1, 0, 1, 2 * M_PI, 0},
+    {SV_OUT_DEG, "_deg", "deg", 0, 0, 180, M_PI, 0},
+    {SV_OUT_DEG_S, "_deg_s", "deg/s", 1, 0, 180, M_PI, 0},
+    {SV_OUT_M, "_m", "m", 0, 1, 1, 1, 0},
+    {SV_OUT_M_S, "_m_s", "m/s", 1, 1, 1, 1, 0},
+};
+
+static const out_row *out_row_of(sv_out_unit unit)
+{
+    for (size_t i = 0; i < sizeof out_rows / sizeof out_rows[0]; i++)
+        if (out_rows[i].unit == unit)
+            return &out_rows[i];
+    return &out_rows[0];
+}
+
+double sv_out(const sv_out_scale *k, sv_out_unit unit, double x)
+{
+    const out_row *r = out_row_of(unit);
+    double v = x;
+    if (r->length)
+        v *= k->l;
+    if (r->omega > 0)
+        v *= k->Omega;
+    else if (r->omega < 0)
+        v /= k->Omega;
+    return r->reciprocal ? r->mul / v / r->div : v * r->mul / r->div;
+}
+
+const char *sv_out_suffix(sv_out_unit unit) { return out_row_of(unit)->suffix; }
+const char *sv_out_word(sv_out_unit unit) { return out_row_of(unit)->word; }

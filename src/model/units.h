@@ -33,4 +33,32 @@ int sv_duration_unit(const char *word, double x, double *seconds);
 /* A rate word: 0 and *rad_per_s = x in rad/s, or -1 (not deg/s, rad/s). */
 int sv_rate_unit(const char *word, double x, double *rad_per_s);
 
+/* Units out (issue 28 item 2): a value of the paper's nondimensional
+ * variables in an engineer's unit, one table for every command that prints
+ * them.  theta is the orbit's true anomaly (rad), so a time is theta / Omega
+ * and a rate per radian of theta is a rate per second times 1/Omega; u is the
+ * tip deflection over the beam length l (physical.h):
+ *   SV_OUT_S         theta -> t = theta / Omega                     s
+ *   SV_OUT_PERIOD_S  a frequency w per rad of theta -> 2 pi/(w Omega) s
+ *   SV_OUT_RAD_S     a frequency w -> w Omega                       rad/s
+ *   SV_OUT_HZ        a frequency w -> w Omega / (2 pi)              Hz
+ *   SV_OUT_DEG       psi (rad) -> psi 180 / pi                      deg
+ *   SV_OUT_DEG_S     dpsi/dtheta -> dpsi/dtheta Omega 180 / pi      deg/s
+ *   SV_OUT_M         u -> the tip deflection l u                    m
+ *   SV_OUT_M_S       du/dtheta -> l Omega du/dtheta                 m/s
+ * sv_out_suffix names the unit in JSON keys and TSV columns ("_hz", "_s",
+ * "_deg", "_m", "_rad_s", "_deg_s", "_m_s"), sv_out_word in text ("Hz"). */
+typedef enum {
+    SV_OUT_S, SV_OUT_PERIOD_S, SV_OUT_RAD_S, SV_OUT_HZ, SV_OUT_DEG, SV_OUT_DEG_S, SV_OUT_M, SV_OUT_M_S
+} sv_out_unit;
+
+typedef struct {
+    double Omega; /* the orbit rate, rad/s */
+    double l;     /* the beam length, m (tip deflection for u = 1) */
+} sv_out_scale;
+
+double sv_out(const sv_out_scale *k, sv_out_unit unit, double x);
+const char *sv_out_suffix(sv_out_unit unit);
+const char *sv_out_word(sv_out_unit unit);
+
 #endif

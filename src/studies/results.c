@@ -187,7 +187,7 @@ static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
 }
 
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
-                        long points, const sv_comparison *cmp, sv_consts_set consts)
+                        long points, const sv_comparison *cmp, sv_consts_set consts, const sv_out_scale *k)
 {
     if (f == SV_CMP_JSON) {
         sv_buf_puts(b, "{");
@@ -231,10 +231,22 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
         }
         sv_buf_puts(b, "}\n");
     } else if (f == SV_CMP_TSV) {
-        sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin\n");
-        for (size_t j = 0; j < cmp->n; j++)
-            sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\n", cmp->theta[j], cmp->num[j][0],
+        sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin");
+        if (k) /* units out (physout.h): the same columns in s, deg and m after them */
+            sv_buf_printf(b, " t%s psi_num%s psi_ana%s psi_lin%s tip_num%s tip_ana%s tip_lin%s", sv_out_suffix(SV_OUT_S),
+                          sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG),
+                          sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M));
+        sv_buf_puts(b, "\n");
+        for (size_t j = 0; j < cmp->n; j++) {
+            sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", cmp->theta[j], cmp->num[j][0],
                           cmp->ana[j][0], cmp->lin[j][0], cmp->num[j][2], cmp->ana[j][2], cmp->lin[j][2]);
+            if (k)
+                sv_buf_printf(b, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", sv_out(k, SV_OUT_S, cmp->theta[j]),
+                              sv_out(k, SV_OUT_DEG, cmp->num[j][0]), sv_out(k, SV_OUT_DEG, cmp->ana[j][0]),
+                              sv_out(k, SV_OUT_DEG, cmp->lin[j][0]), sv_out(k, SV_OUT_M, cmp->num[j][2]),
+                              sv_out(k, SV_OUT_M, cmp->ana[j][2]), sv_out(k, SV_OUT_M, cmp->lin[j][2]));
+            sv_buf_puts(b, "\n");
+        }
     } else {
         /* a reading other than the default is named (the default line stays as it was) */
         char reading[160] = "";
@@ -261,37 +273,33 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
     }
 }
 
-void sv_results_frequencies_physical(sv_buf *b, int json, double Omega, double l, const sv_exact_linear *x)
+void sv_results_frequencies_physical(sv_buf *b, int json, const sv_out_scale *k, const sv_exact_linear *x)
 {
-    double wp = x->omega_p * Omega, wv = x->omega_v * Omega;
+    double wp = x->omega_p, wv = x->omega_v;
     if (!json) {
         sv_buf_printf(b, "  physical (Omega = %.10g rad/s): omega_p* = %.6g rad/s = %.6g Hz (period %.6g s), omega_v* = "
                       "%.6g rad/s = %.6g Hz (period %.6g s); equilibrium pitch %.6g deg, tip deflection %.6g m\n",
-                      Omega, wp, wp / (2 * M_PI), 2 * M_PI / wp, wv, wv / (2 * M_PI), 2 * M_PI / wv,
-                      x->psi_e * 180 / M_PI, x->u_e * l);
+                      k->Omega, sv_out(k, SV_OUT_RAD_S, wp), sv_out(k, SV_OUT_HZ, wp), sv_out(k, SV_OUT_PERIOD_S, wp),
+                      sv_out(k, SV_OUT_RAD_S, wv), sv_out(k, SV_OUT_HZ, wv), sv_out(k, SV_OUT_PERIOD_S, wv),
+                      sv_out(k, SV_OUT_DEG, x->psi_e), sv_out(k, SV_OUT_M, x->u_e));
         return;
     }
     while (b->len > 0 && (b->data[b->len - 1] == '\n' || b->data[b->len - 1] == '}'))
         if (b->data[--b->len] == '}')
             break;
     sv_buf_puts(b, ", \"physical\": {");
-    sv_json_knum(b, "Omega_rad_s", Omega);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "omega_p_rad_s", wp);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "omega_p_hz", wp / (2 * M_PI));
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "period_p_s", 2 * M_PI / wp);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "omega_v_rad_s", wv);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "omega_v_hz", wv / (2 * M_PI));
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "period_v_s", 2 * M_PI / wv);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "psi_e_deg", x->psi_e * 180 / M_PI);
-    sv_buf_puts(b, ", ");
-    sv_json_knum(b, "tip_e_m", x->u_e * l);
+    sv_json_knum(b, "Omega_rad_s", k->Omega);
+    const struct { const char *name; sv_out_unit unit; double x; } keys[] = {
+        {"omega_p", SV_OUT_RAD_S, wp}, {"omega_p", SV_OUT_HZ, wp}, {"period_p", SV_OUT_PERIOD_S, wp},
+        {"omega_v", SV_OUT_RAD_S, wv}, {"omega_v", SV_OUT_HZ, wv}, {"period_v", SV_OUT_PERIOD_S, wv},
+        {"psi_e", SV_OUT_DEG, x->psi_e}, {"tip_e", SV_OUT_M, x->u_e},
+    };
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        char key[32];
+        snprintf(key, sizeof key, "%s%s", keys[i].name, sv_out_suffix(keys[i].unit));
+        sv_buf_puts(b, ", ");
+        sv_json_knum(b, key, sv_out(k, keys[i].unit, keys[i].x));
+    }
     sv_buf_puts(b, "}}\n");
 }
 

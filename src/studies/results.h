@@ -14,6 +14,7 @@
 #include "numerics/linfreq.h"
 #include "base/output.h"
 #include "model/params.h"
+#include "model/units.h"
 
 /* check: "# slewvop check CASE PRINTED (radians: M; [constants: S; with
    printed rates; ]ledger L)", the column header, one row per number (name
@@ -34,9 +35,11 @@ typedef enum { SV_CMP_TEXT, SV_CMP_JSON, SV_CMP_TSV } sv_cmp_format;
 
 /* compare: the text table, the JSON object or (when the series were kept)
    the TSV series.  name: the case title, or the case file when untitled
-   (text); casefile: the case file (JSON, with "constants"). */
+   (text); casefile: the case file (JSON, with "constants"); k: a
+   [physical] case's units out (TSV: columns in s, deg and m appended,
+   physout.h), NULL: none. */
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
-                        long points, const sv_comparison *cmp, sv_consts_set consts);
+                        long points, const sv_comparison *cmp, sv_consts_set consts, const sv_out_scale *k);
 
 /* slewvop frequencies: the after-slew linear frequencies of the exact
    equations of `model` (x, gyroscopic terms included, and its damping) and,
@@ -45,12 +48,12 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
    top level (psi_e, u_e, omega_p, omega_v, without_c) is the N-mode model's
    (its equilibrium and first two frequencies), as the command asked. */
 /* The physical values of frequencies for a [physical] case (issue 28 item
-   2): Omega the orbit rate (rad/s), l the beam length (m): the frequencies
+   2): k the case's scale (units.h: Omega in rad/s, l in m): the frequencies
    per radian of theta times Omega in rad/s and Hz, their periods in s, the
    equilibrium pitch in deg and tip deflection l u_e in m.  Text: one line;
    JSON: the object's last key "physical" (b is the JSON object just
    written, its closing brace replaced). */
-void sv_results_frequencies_physical(sv_buf *b, int json, double Omega, double l, const sv_exact_linear *x);
+void sv_results_frequencies_physical(sv_buf *b, int json, const sv_out_scale *k, const sv_exact_linear *x);
 void sv_results_frequencies(sv_buf *b, int json, const char *casefile, sv_eom_kind model, const sv_exact_linear *x,
                             const sv_linear *cf, const sv_linfreq *modes);
 

@@ -10,7 +10,18 @@
 typedef struct {
     sv_warning *w;
     int n, max;
+    const sv_out_scale *k; /* a [physical] case's units out (NULL: none) */
 } warnings;
+
+/* " (X Hz)" of a frequency w per radian of theta for a [physical] case's
+   units out, else "" */
+static const char *hz(const warnings *ws, double w, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    if (ws->k)
+        snprintf(buf, n, " (%.6g %s)", sv_out(ws->k, SV_OUT_HZ, w), sv_out_word(SV_OUT_HZ));
+    return buf;
+}
 
 static void add(warnings *ws, const char *code, const char *fmt, ...)
 #if defined(__GNUC__)
@@ -320,12 +331,18 @@ int sv_validity_check_on(const sv_solution *s, sv_eom_kind eqs, sv_warning out[]
 
 int sv_validity_check_span(const sv_solution *s, sv_eom_kind eqs, double end, sv_warning out[], int max)
 {
+    return sv_validity_check_units(s, eqs, end, NULL, out, max);
+}
+
+int sv_validity_check_units(const sv_solution *s, sv_eom_kind eqs, double end, const sv_out_scale *k, sv_warning out[],
+                            int max)
+{
     /* the span the command reports (issue 26.8: compare --to orbit was
        judged over the slew and 1/12 orbit only); 0: that default */
     const double dflt = s->c.dtheta + M_PI / 6;
     if (!(end > dflt))
         end = dflt; /* at least the slew and 1/12 orbit after it */
-    warnings ws = {out, 0, max};
+    warnings ws = {out, 0, max, k};
     const sv_linear *L = &s->d.lin;
     if (s->sf.off[0]) /* --form improved fell back (improved.h) */
         add(&ws, "slow-form", "slow form not built: %s; the paper's form, (51) and (52)", s->sf.off);
@@ -340,10 +357,13 @@ int sv_validity_check_span(const sv_solution *s, sv_eom_kind eqs, double end, sv
             continue;
         double w = fabs(f->omega);
         double dp = fabs(w / L->omega_p - 1), dv = fabs(w / L->omega_v - 1);
-        if (sv_resonance_distance(w, L->omega_p, L->omega_v) < SV_NEAR_RESONANCE)
-            add(&ws, "resonance", "near resonance: omega_%d = %.6g is within %.2g%% of %s = %.6g (Delta_%d = %.4g; forced and free terms nearly cancel)",
-                f->i, f->omega, 100 * fmin(dp, dv), dp < dv ? "omega_p" : "omega_v", dp < dv ? L->omega_p : L->omega_v,
-                f->i, f->Delta);
+        if (sv_resonance_distance(w, L->omega_p, L->omega_v) < SV_NEAR_RESONANCE) {
+            const double nat = dp < dv ? L->omega_p : L->omega_v;
+            char h1[40], h2[40];
+            add(&ws, "resonance", "near resonance: omega_%d = %.6g%s is within %.2g%% of %s = %.6g%s (Delta_%d = %.4g; forced and free terms nearly cancel)",
+                f->i, f->omega, hz(&ws, f->omega, h1, sizeof h1), 100 * fmin(dp, dv), dp < dv ? "omega_p" : "omega_v", nat,
+                hz(&ws, nat, h2, sizeof h2), f->i, f->Delta);
+        }
     }
     /* the size rules are the paper form's (expansions (24) in (51)/(52)); the
        slow form (s->sf.on, --form improved on the derived equations) is
@@ -393,8 +413,14 @@ int sv_validity_warnings_on(const sv_solution *s, sv_eom_kind eqs, char out[][25
 
 int sv_validity_warnings_span(const sv_solution *s, sv_eom_kind eqs, double end, char out[][256], int max)
 {
+    return sv_validity_warnings_units(s, eqs, end, NULL, out, max);
+}
+
+int sv_validity_warnings_units(const sv_solution *s, sv_eom_kind eqs, double end, const sv_out_scale *k,
+                               char out[][256], int max)
+{
     sv_warning w[SV_MAXWARN];
-    int n = sv_validity_check_span(s, eqs, end, w, max < SV_MAXWARN ? max : SV_MAXWARN);
+    int n = sv_validity_check_units(s, eqs, end, k, w, max < SV_MAXWARN ? max : SV_MAXWARN);
     for (int i = 0; i < n; i++)
         memcpy(out[i], w[i].text, sizeof w[i].text);
     return n;

@@ -101,6 +101,7 @@
 
 #include "closed/butenin.h"
 #include "compare.h"
+#include "model/units.h"
 
 #define SV_NEAR_RESONANCE 0.01
 /* The relative distance of a forcing frequency |omega_i| (w >= 0) from the
@@ -133,6 +134,12 @@ int sv_validity_check_on(const sv_solution *s, sv_eom_kind eqs, sv_warning out[]
    default).  The warning text names the span when it is not the default. */
 int sv_validity_check_span(const sv_solution *s, sv_eom_kind eqs, double end, sv_warning out[], int max);
 int sv_validity_warnings_span(const sv_solution *s, sv_eom_kind eqs, double end, char out[][256], int max);
+/* The same with a [physical] case's units out (issue 28 item 2; k NULL:
+   as _span): a frequency the text quotes is also given in Hz. */
+int sv_validity_check_units(const sv_solution *s, sv_eom_kind eqs, double end, const sv_out_scale *k, sv_warning out[],
+                            int max);
+int sv_validity_warnings_units(const sv_solution *s, sv_eom_kind eqs, double end, const sv_out_scale *k,
+                               char out[][256], int max);
 /* The a-posteriori estimate behind the residual warnings: the largest error
    in psi (est[0]) and u (est[1]) over [0, end], and the closed form's own
    response there (amp: half its peak-to-peak), on the equations eqs. */

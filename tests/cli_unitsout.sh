@@ -1,0 +1,129 @@
+#!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# cli_unitsout.sh SLEWVOP -- units out (issue 28 item 2): a [physical] case's
+# results in s, Hz, rad/s, deg and m beside the nondimensional ones, in
+# solve, integrate, analytic, compare and the warnings.  Every physical
+# value is checked against its own conversion here: the orbit rate from the
+# altitude by hand (Omega = sqrt(mu/R^3), WGS 84), Hz = rad/s / 2 pi, tip =
+# l u with l = 6 m read off the case file, deg = rad 180/pi.  --units nondim
+# gives the nondimensional output alone; a [spacecraft] case is unchanged.
+S=${1:-build/slewvop}
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib.sh"
+PY=/usr/bin/python3
+plan 14
+B=cases/boom.ini   # l = 6 m, 700 km, a slew of 120 s
+OM='import math; Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3); l = 6.0'
+# solve --format json: "physical" against the nondimensional keys
+"$S" solve $B --format json 2>/dev/null | "$PY" -c "$OM"'
+import json, math, sys
+d = json.load(sys.stdin); p = d["physical"]; r = lambda a, b: abs(a / b - 1) < 1e-12
+assert r(p["Omega_rad_s"], Om) and p["l_m"] == l
+assert abs(p["delta_theta_s"] - 120) < 1e-9 and r(p["delta_theta_s"], d["inputs"]["delta_theta"] / Om)
+for ph in ("during", "after"):
+    q, L = p[ph], d[ph]
+    assert r(q["omega_v_hz"], L["omega_v"] * Om / (2 * math.pi)) and r(q["omega_p_rad_s"], L["omega_p"] * Om)
+    assert r(q["omega_v_rad_s"] / q["omega_v_hz"], 2 * math.pi) and r(q["omega_p_hz"], L["omega_p"] * Om / (2 * math.pi))
+assert r(p["during"]["psi_const_deg"], math.degrees(d["during"]["psi_const"]))
+assert r(p["during"]["tip_const_m"], l * d["during"]["u_const"])
+a = d["after"]
+assert r(p["after"]["psi_const_deg"], math.degrees(a["psi0"] + a["A13"])) and r(p["after"]["tip_const_m"], l * a["A23"])
+assert r(p["after"]["A_p_deg"], math.degrees(a["A_p"])) and r(p["after"]["tip_amplitude_m"], l * a["A_v"])' \
+  && ok "solve json: physical (Hz = omega Omega/2 pi, Omega by hand; tip = l u; deg; 120 s)" "issue 28 item 2" \
+  || bad "solve json physical" "issue 28 item 2" "a conversion"
+# solve text: the block after the closed form, its numbers those of the JSON
+txt=$("$S" solve $B --digits 9 2>/dev/null)
+hz=$("$S" solve $B --format json 2>/dev/null | "$PY" -c 'import json,sys; print("%.6g" % json.load(sys.stdin)["physical"]["after"]["omega_v_hz"])')
+echo "$txt" | grep -q "^In physical units (Omega = .* rad/s.*l = 6 m): the slew takes 120 s$" \
+  && echo "$txt" | grep -q "^  after the slew: .*omega_v\* = 11.05 rad/s = $hz Hz; .* tip amplitude .* m$" \
+  && ok "solve: the physical block (120 s, omega_v* = 11.05 rad/s = $hz Hz, tip amplitude in m)" "issue 28 item 2" \
+  || bad "solve text physical" "issue 28 item 2" "$(echo "$txt" | tail -3)"
+# --units nondim: the nondimensional output alone, in every layout
+for f in paper tex; do
+    a=$("$S" solve $B --format $f --digits 9 --units nondim 2>&1); b=$("$S" solve $B --format $f --digits 9 2>&1)
+    n=$(echo "$a" | wc -l)
+    [ "$a" = "$(echo "$b" | head -n "$n")" ] && [ "$(echo "$b" | wc -l)" = $((n + 3)) ] \
+      && ! echo "$a" | grep -q "physical units" \
+      && ok "solve --format $f --units nondim: the same lines without the 3 of physical units" "issue 28 item 2" \
+      || bad "solve $f nondim" "issue 28 item 2" "$(diff <(echo "$a") <(echo "$b") | head -3)"
+done
+"$S" solve $B --format json --units nondim > "$T/a.json" 2>/dev/null; "$S" solve $B --format json > "$T/b.json" 2>/dev/null
+"$PY" -c 'import json, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2]))
+assert "physical" not in a and "physical" in b; del b["physical"]; assert a == b' "$T/a.json" "$T/b.json" \
+  && ok "solve json --units nondim: the object without its \"physical\" key" "issue 28 item 2" || bad "solve json nondim" "issue 28" "keys"
+# integrate and analytic: five columns appended, each its conversion
+for cmd in integrate analytic; do
+    "$S" $cmd $B --points 41 2>/dev/null > "$T/p.tsv"; "$S" $cmd $B --points 41 --units nondim 2>/dev/null > "$T/n.tsv"
+    "$PY" -c "$OM"'
+import math, sys
+rows = [l.split("\t") for l in open(sys.argv[1]).read().splitlines()]
+assert rows[0] == ["# theta psi dpsi u du t_s psi_deg dpsi_deg_s tip_m dtip_m_s"]
+nd = open(sys.argv[2]).read().splitlines()
+assert nd[0] == "# theta psi dpsi u du" and len(nd) == len(rows) == 42
+for row, n in zip(rows[1:], nd[1:]):
+    assert "\t".join(row[:5]) == n
+    th, psi, dpsi, u, du, t, pd, dpd, tip, dtip = map(float, row)
+    c = lambda a, b: abs(a - b) <= 1e-12 * max(abs(b), 1e-300)
+    assert c(t, th / Om) and c(pd, math.degrees(psi)) and c(dpd, math.degrees(dpsi) * Om)
+    assert c(tip, l * u) and c(dtip, l * du * Om)
+assert abs(float(rows[-1][5]) - (math.pi / 6) / Om) < 1e-9' "$T/p.tsv" "$T/n.tsv" \
+      && ok "$cmd: t_s psi_deg dpsi_deg_s tip_m dtip_m_s appended (theta/Omega, deg, l u); nondim the first five" "issue 28 item 2" \
+      || bad "$cmd physical columns" "issue 28 item 2" "$(head -2 "$T/p.tsv")"
+done
+"$S" integrate $B --model consistent --modes 2 --points 5 2>/dev/null | head -1 | grep -qx "# theta psi dpsi u1 du1 u2 du2 t_s psi_deg dpsi_deg_s" \
+  && ok "integrate --modes 2: t_s psi_deg dpsi_deg_s (the modal u_j are no tip deflection)" "physout.h" || bad "modes 2 header" "physout.h" "header"
+# compare: JSON "physical", the text table before the verdict, TSV columns
+"$S" compare $B --format json 2>/dev/null | "$PY" -c "$OM"'
+import json, math, sys
+d = json.load(sys.stdin); p = d["physical"]; r = lambda a, b: abs(a / b - 1) < 2e-6   # %.6e of both sides
+assert abs(p["end_s"] / (d["end"] / Om) - 1) < 1e-12
+for ph, q in (("psi_deg", d["psi"]), ("tip_m", d["u"])):
+    f = (lambda x: math.degrees(x)) if ph == "psi_deg" else (lambda x: l * x)
+    for k in ("max", "rms", "max_during", "max_after", "amplitude"):
+        assert r(p[ph][k], f(q[k])) and r(p["linear"][ph][k], f(d["linear"][ph[:3] if ph == "psi_deg" else "u"][k]))
+assert list(d)[-1] == "verdict" and list(d)[-2] == "physical"' \
+  && ok "compare json: physical errors in deg and m (l u), end in s; the verdict last" "issue 28 item 2" \
+  || bad "compare json physical" "issue 28 item 2" "a conversion"
+txt=$("$S" compare $B 2>/dev/null); nd=$("$S" compare $B --units nondim 2>/dev/null)
+echo "$txt" | tail -1 | grep -q "^verdict: " && echo "$txt" | grep -q "^tip (51-52) m  " \
+  && [ "$(echo "$txt" | grep -v -e "^in physical units" -e "^psi (51-52) deg" -e "^tip (51-52) m" -e "^psi (40) deg" \
+         -e "^tip (40) m" -e "^ \{20,\}max  *rms  *max_during  *max_after  *amplitude$")" = "$nd" ] \
+  && ok "compare text: 6 lines in deg and m before the verdict; --units nondim without them" "issue 28 item 2" \
+  || bad "compare text physical" "issue 28 item 2" "$(diff <(echo "$txt") <(echo "$nd") | head -4)"
+"$S" compare $B --format tsv --points 3000 2>/dev/null > "$T/p.tsv"; "$S" compare $B --format tsv --points 3000 --units nondim 2>/dev/null > "$T/n.tsv"
+"$PY" -c "$OM"'
+import math, sys
+rows = [l.split("\t") for l in open(sys.argv[1]).read().splitlines()]; nd = open(sys.argv[2]).read().splitlines()
+assert rows[0][0].split() == "# theta psi_num psi_ana psi_lin u_num u_ana u_lin t_s psi_num_deg psi_ana_deg psi_lin_deg tip_num_m tip_ana_m tip_lin_m".split()
+assert nd[0] == "# theta psi_num psi_ana psi_lin u_num u_ana u_lin" and len(nd) == len(rows)
+for row, n in zip(rows[1:], nd[1:]):
+    v = list(map(float, row)); assert "\t".join(row[:7]) == n
+    c = lambda a, b: abs(a - b) <= 1e-12 * max(abs(b), 1e-300)
+    assert c(v[7], v[0] / Om) and all(c(v[8 + i], math.degrees(v[1 + i])) and c(v[11 + i], l * v[4 + i]) for i in range(3))' "$T/p.tsv" "$T/n.tsv" \
+  && ok "compare tsv: 7 columns in s, deg and m after the seven" "issue 28 item 2" || bad "compare tsv physical" "issue 28 item 2" "$(head -1 "$T/p.tsv")"
+# the warnings: a frequency quoted in Hz too (the boom at EI = 5 N m^2, a 1.2 deg slew: omega_5 near omega_v)
+sed 's/^delta_theta = .*/delta_theta = 1.2 deg/' tests/data/boom_resonant.ini > "$T/res.ini"
+w=$("$S" solve "$T/res.ini" 2>&1 >/dev/null | grep "near resonance"); wn=$("$S" solve "$T/res.ini" --units nondim 2>&1 >/dev/null | grep "near resonance")
+"$S" solve "$T/res.ini" --format json 2>/dev/null | "$PY" -c "$OM"'
+import json, math, re, sys
+d = json.load(sys.stdin)["during"]; w = sys.argv[1]
+m = re.search(r"omega_(\d) = (\S+) \((\S+) Hz\) is within .* of omega_v = (\S+) \((\S+) Hz\)", w)
+f = [x for x in d["forcing"] if x["i"] == int(m.group(1))][0]
+assert abs(float(m.group(3)) / (f["omega"] * Om / (2 * math.pi)) - 1) < 1e-5
+assert abs(float(m.group(5)) / (d["omega_v"] * Om / (2 * math.pi)) - 1) < 1e-5' "$w" \
+  && [ "$(echo "$w" | sed 's/ ([^ ]* Hz)//g')" = "$wn" ] \
+  && ok "warning near resonance: omega_i and omega_v in Hz too (omega Omega/2 pi); --units nondim as before" "issue 28 item 2" \
+  || bad "warning Hz" "issue 28 item 2" "$w / $wn"
+w=$("$S" compare "$T/res.ini" --points 100 2>&1 >/dev/null | grep "too coarse")
+echo "$w" | grep -q "fastest component (omega = [0-9.]* ([0-9.]* Hz)); [0-9]* would resolve it" \
+  && ok "compare --points too coarse: the fastest frequency in Hz too" "issue 28 item 2" || bad "coarse Hz" "issue 28 item 2" "$w"
+# a [spacecraft] case: no physical value, --units nondim changes nothing
+for c in "solve" "analytic --points 5" "integrate --points 5" "compare --format json"; do
+    set -- $c; cmd=$1; shift
+    a=$("$S" $cmd cases/case1.ini "$@" 2>&1); b=$("$S" $cmd cases/case1.ini "$@" --units nondim 2>&1)
+    [ -n "$a" ] && [ "$a" = "$b" ] && ! echo "$a" | grep -q -e "_deg" -e "physical" || { bad "$cmd case1" "issue 28 item 2" "differs"; continue; }
+done
+a=$("$S" analytic cases/case1.ini --points 3 | head -1)
+[ "$a" = "# theta psi dpsi u du" ] && ok "[spacecraft] case1: solve/analytic/integrate/compare the same with and without --units nondim" "issue 28 item 2" \
+  || bad "case1 header" "issue 28" "$a"
