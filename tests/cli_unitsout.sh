@@ -11,7 +11,7 @@ S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
 PY=/usr/bin/python3
-plan 14
+plan 18
 B=cases/boom.ini   # l = 6 m, 700 km, a slew of 120 s
 OM='import math; Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3); l = 6.0'
 # solve --format json: "physical" against the nondimensional keys
@@ -127,3 +127,18 @@ done
 a=$("$S" analytic cases/case1.ini --points 3 | head -1)
 [ "$a" = "# theta psi dpsi u du" ] && ok "[spacecraft] case1: solve/analytic/integrate/compare the same with and without --units nondim" "issue 28 item 2" \
   || bad "case1 header" "issue 28" "$a"
+# no false zero (issue 28 item 3): a [physical] case's default decimals print no nonzero number as 0 and drop
+# no term: the same terms, groups and phases as at --digits 12, every number of them nonzero
+skel() { "$S" solve "$1" --ascii "${@:2}" 2>/dev/null | grep -E "^(psi|u) =" | sed -E 's/[0-9]+\.[0-9]+/N/g'; }
+for c in cases/boom.ini tests/data/boom_resonant.ini cases/physical.ini; do
+    zeros=$("$S" solve "$c" --ascii 2>/dev/null | grep -E "^(psi|u) =" | grep -oE "[0-9]+\.[0-9]+" | awk '$1 == 0' | wc -l)
+    [ -n "$(skel "$c")" ] && [ "$(skel "$c")" = "$(skel "$c" --digits 12)" ] && [ "$zeros" = 0 ] \
+      && ok "solve $c: no number printed as 0, no term dropped (the terms of --digits 12)" "issue 28 item 3" \
+      || bad "false zero $c" "issue 28 item 3" "zeros=$zeros $(diff <(skel "$c") <(skel "$c" --digits 12) | head -3)"
+done
+# the rule matters: at the decimals of the 0.5 % rule alone (9; --units nondim keeps them) the boom's
+# vibration rate dA_v = 2.2e-10 is dropped, and the default says 10 decimals
+[ "$(skel $B --digits 9)" != "$(skel $B --digits 12)" ] && [ "$(skel $B --units nondim)" = "$(skel $B --digits 9)" ] \
+  && "$S" solve $B 2>/dev/null | grep -q "^(closed form printed with 10 decimals; solve --digits)$" \
+  && ok "boom.ini: 9 decimals drop a term; the physical default prints 10, --units nondim keeps 9" "issue 28 item 3" \
+  || bad "false zero rule" "issue 28 item 3" "$("$S" solve $B 2>/dev/null | grep decimals)"

@@ -801,15 +801,23 @@ static int cmd_solve(opts *o)
         sv_slow_cheb(&b, &s, o->digits ? (int)o->digits : SV_CHEB_DECIMALS);
         return finish(o, &b);
     }
-    const int dec = o->digits ? (int)o->digits : json ? 4 : sv_print_decimals(&s);
+    int dec = o->digits ? (int)o->digits : json ? 4 : sv_print_decimals(&s);
+    sv_out_scale k;
+    const int phys = units_out(o, &c, &k) != NULL;
+    if (phys && !o->digits && !json) { /* no false zero (issue 28 item 3, digits.h) */
+        dec = sv_print_decimals_nonzero(&s, dec);
+        int nz = sv_print_false_zeros(&s, dec);
+        if (nz)
+            fprintf(stderr, "slewvop: warning: %s: %d nonzero number%s of the closed form print%s as 0 at %d decimals "
+                            "(--format json has every digit)\n", o->pos[0], nz, nz == 1 ? "" : "s", nz == 1 ? "s" : "", dec);
+    }
     if (json)
         sv_print_json(&b, &s, o->rad);
     else if (strcmp(o->format, "tex") == 0)
         sv_print_tex(&b, &s, o->rad, dec);
     else
         sv_print_paper(&b, &s, o->rad, o->ascii, dec);
-    sv_out_scale k;
-    if (units_out(o, &c, &k))
+    if (phys)
         sv_physout_solve(&b, &k, &s, json ? SV_PHYS_JSON : strcmp(o->format, "tex") == 0 ? SV_PHYS_TEX : SV_PHYS_TEXT);
     return finish(o, &b);
 }

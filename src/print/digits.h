@@ -34,4 +34,16 @@ void sv_printed_error(const sv_solution *s, int dec, double end, long n, double 
 void sv_print_span(const sv_solution *s, double *end, long *n);
 int sv_print_decimals(const sv_solution *s);
 
+/* No false zero (issue 28 item 3): a [physical] case's default.  The
+   printer leaves out a term whose amplitude rounds to zero and prints a
+   number below half a unit of its last decimal as 0: at dec decimals
+   sv_print_false_zeros counts the nonzero numbers of the printed closed
+   form (constants, amplitudes, shape factors, rates, frequencies, phases of
+   every term, the dropped ones included) that would print as 0;
+   sv_print_decimals_nonzero is the fewest decimals from `from` up to
+   SV_PRINT_DEC_NONZERO_MAX with none (that maximum where some remain). */
+#define SV_PRINT_DEC_NONZERO_MAX 17
+int sv_print_false_zeros(const sv_solution *s, int dec);
+int sv_print_decimals_nonzero(const sv_solution *s, int from);
+
 #endif
