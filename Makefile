@@ -549,6 +549,21 @@ $(BUILD)/design/design_curve.tsv: $(BUILD)/slewvop cases/boom.ini scripts/design
 	$(PY) scripts/design_figure.py $(BUILD)/slewvop cases/boom.ini $(BUILD)/design
 $(BUILD)/design/design.tex: $(BUILD)/design/design_curve.tsv figures/design.gp | deps-report
 	gnuplot -e "dir='$(BUILD)/design'; out='$@'" figures/design.gp
+# the same figure in notes.pdf (report/design.tex, issue 28 item 8), cheap: 20-50 s,
+# 301 closed-form rows and 11 numerics points (about 2 s of CPU); the caption's
+# numbers (notch spacing, periods, offsets) are the script's design_macros.tex
+FIGS  += $(R)/fig/design.tex
+FRAGS += $(R)/tex/design.tex
+$(R)/design/design_curve.tsv: $(SV) cases/boom.ini scripts/design_figure.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/design_figure.py $(SV) cases/boom.ini $(R)/design > /dev/null
+$(R)/tex/design.tex: $(R)/design/design_curve.tsv
+	@mkdir -p $(dir $@)
+	cp $(R)/design/design_macros.tex $@
+$(R)/fig/design.tex: $(R)/design/design_curve.tsv figures/design.gp | deps-report
+	@mkdir -p $(dir $@)
+	gnuplot -e "dir='$(R)/design'; out='$@'" figures/design.gp
+	$(call NORMPDF,$(@:.tex=.pdf))
 
 # make consistent-order: the measured order of the consistent closed form
 # (issue 27 item 4; report/consistent_order.txt states what it shows)
