@@ -11,7 +11,7 @@ S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
 PY=/usr/bin/python3
-plan 18
+plan 19
 B=cases/boom.ini   # l = 6 m, 700 km, a slew of 120 s
 OM='import math; Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3); l = 6.0'
 # solve --format json: "physical" against the nondimensional keys
@@ -142,3 +142,11 @@ done
   && "$S" solve $B 2>/dev/null | grep -q "^(closed form printed with 10 decimals; solve --digits)$" \
   && ok "boom.ini: 9 decimals drop a term; the physical default prints 10, --units nondim keeps 9" "issue 28 item 3" \
   || bad "false zero rule" "issue 28 item 3" "$("$S" solve $B 2>/dev/null | grep decimals)"
+# design's scan warning: its step and the vibration period in s too (20 to 80 s in 13 rows: 5 s steps)
+w=$("$S" design $B --tip-max 1e-6 --from 20 --to 80 --points 13 2>&1 >/dev/null | grep "the scan steps")
+echo "$w" | "$PY" -c "$OM"'
+import re, sys
+m = re.search(r"steps (\S+) rad of theta \((\S+) s\), over a quarter of the vibration period \((\S+) = (\S+) s\)", sys.stdin.read())
+st, st_s, p, p_s = map(float, m.groups())
+assert abs(st_s / 5 - 1) < 2e-3 and abs(st_s / (st / Om) - 1) < 2e-3 and abs(p_s / (p / Om) - 1) < 2e-3' \
+  && ok "design: the scan's step (5 s) and the vibration period in s too (theta / Omega)" "issue 28 item 2" || bad "design warning s" "issue 28 item 2" "$w"

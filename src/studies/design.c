@@ -263,8 +263,14 @@ int sv_design(const sv_case *c, const sv_design_opts *o, sv_design_result *r, sv
     double period = 2 * M_PI / a->omega_v;
     if (step > period / 4) {
         long need = (long)ceil((o->to - o->from) / (period / 4)) + 1;
-        warnf(r, "the scan steps %.3g rad of theta, over a quarter of the vibration period (%.3g): it may step over "
-              "the lobes of the residual vibration; --points %ld resolves them", step, period, need);
+        char ss[32] = "", ps[32] = ""; /* a [physical] case: the same in s (units.h) */
+        sv_out_scale k;
+        if (sv_physical_scale(c, &k)) {
+            snprintf(ss, sizeof ss, " (%.3g s)", sv_out(&k, SV_OUT_S, step));
+            snprintf(ps, sizeof ps, " = %.3g s", sv_out(&k, SV_OUT_S, period));
+        }
+        warnf(r, "the scan steps %.3g rad of theta%s, over a quarter of the vibration period (%.3g%s): it may step over "
+              "the lobes of the residual vibration; --points %ld resolves them", step, ss, period, ps, need);
     }
     return 0;
 }
