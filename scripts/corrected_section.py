@@ -165,6 +165,18 @@ def main(argv):
         w0 = phi[1] / T
         w1 = sum(i * c for i, c in enumerate(phi)) / T
         row = {"case": k, "dtheta": T, "w0": w0, "w1": w1, "crit": abs(w1 - w0) * T}
+        # the slowness of each mode, delta_m = max |(m_m omega_m)'| / (m_m omega_m^2) over the
+        # slew: m_m omega_m is N_m(0) / W_m^2, so (N_m)'/N_m = -2 W_m'/W_m (report/corrected.tex)
+        for md in "pv":
+            W, ph = slow["W_" + md], slow["phi_" + md]
+            dl = 0.0
+            for j in range(201):
+                s = j / 200
+                w = sum(c * s ** i for i, c in enumerate(W))
+                dw = sum(i * c * s ** (i - 1) for i, c in enumerate(W) if i) / T
+                om = sum(i * c * s ** (i - 1) for i, c in enumerate(ph) if i) / T
+                dl = max(dl, abs(2 * dw / w) / om)
+            row["delta_" + md] = dl
         # after the slew: the torus frequency of (52), its first pass (the
         # first-order average) and the linear eigenvalue with the gyroscopic C
         tor, aft = slow["torus"], js["after"]
@@ -226,6 +238,8 @@ def main(argv):
     mac("corrMinPuorbit", pct(min(r["P", "orbit"][1] for r in rows)))
     mac("corrWorstCase", str(worst["case"]))
     mac("corrJumpMax", "%.1e" % max(max(r["jump"], r["jump_paper"]) for r in rows))
+    mac("corrDeltaP", "%.2g" % max(r["delta_p"] for r in rows))
+    mac("corrDeltaV", "%.2g" % max(r["delta_v"] for r in rows))
     mac("corrCritMin", "%.3f" % min(r["crit"] for r in rows))
     mac("corrCritMax", "%.3f" % max(r["crit"] for r in rows))
     mac("corrSweepMin", "%.2f" % min(abs(r["w1"] - r["w0"]) for r in rows))
