@@ -8,7 +8,8 @@ max |psi, u difference| <= BOUND, the first-order effect of the printing: every
 printed number off by at most half a unit of its last decimal, each dropped
 trailing coefficient below that, so a function of n <= 14 coefficients is off
 by at most 14 half-units; BOUND sums |d psi / d f| times that over the
-functions f (and over the constants and forced terms).  --mutant reads a_0 as
+functions f (and over the constants and forced terms).  The consistent
+form's fast terms B_mj, D_mj (rows of the same names) are added to q_m.  --mutant reads a_0 as
 GSL's c_0 (not halved): the check must then fail.  Standard library."""
 import math
 import sys
@@ -66,6 +67,14 @@ def main(argv):
             q[m] = W * (S * sn + C * cs)
             # |dq/d each of W, S, C, phi| times ef
             dq[m] = ef * (abs(S * sn + C * cs) + abs(W * sn) + abs(W * cs) + abs(W * (S * cs - C * sn)))
+            # the consistent form's fast terms: q_m + sum_j B_mj sin(j phi_v) + D_mj cos(j phi_v)
+            for k in v:
+                if k[:2] in ('B_', 'D_') and k[2] == m:
+                    j = int(k[3:])
+                    a = j * v['phi_v']
+                    f = math.sin(a) if k[0] == 'B' else math.cos(a)
+                    q[m] += v[k] * f
+                    dq[m] += ef * (1 + j * abs(v[k]))
         ap, av = v['alpha_p'], v['alpha_v']
         fp = sum(A1 * math.sin(w * th + g) for w, g, A1, A2 in forced)
         fu = sum(A2 * math.sin(w * th + g) for w, g, A1, A2 in forced)

@@ -9,7 +9,7 @@
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 8
+plan 10
 PY=/usr/bin/python3
 D="$(dirname "$0")/../scripts"
 for k in 1 4 6 8; do
@@ -18,6 +18,14 @@ for k in 1 4 6 8; do
   if r=$("$PY" "$D/cheb_eval.py" "$T/c$k.tsv" "$T/a$k.tsv"); then
     ok "case$k: the printed Chebyshev coefficients (6 decimals) give analytic's psi, u within the printing bound (worst, bound: $r)" "issue 30.6"
   else bad "case$k: cheb vs analytic" "issue 30.6" "worst, bound: $r"; fi
+done
+# the consistent form: its fast terms (rows B_mj, D_mj) are part of the printed form (issue 27)
+for k in 6 8; do
+  "$S" solve cases/case$k.ini --model consistent --form improved --format cheb > "$T/cc$k.tsv" 2>/dev/null
+  "$S" analytic cases/case$k.ini --model consistent --form improved --to slew --points 301 > "$T/ac$k.tsv" 2>/dev/null
+  if grep -q '^B_p2' "$T/cc$k.tsv" && r=$("$PY" "$D/cheb_eval.py" "$T/cc$k.tsv" "$T/ac$k.tsv"); then
+    ok "case$k consistent: the printed coefficients with the fast terms give analytic within the printing bound (worst, bound: $r)" "issue 27"
+  else bad "case$k consistent: cheb vs analytic" "issue 27" "worst, bound: ${r:-no B_p2 row}"; fi
 done
 "$S" solve cases/case1.ini --model derived --form improved --format cheb --digits 10 > "$T/c10.tsv" 2>/dev/null
 if r=$("$PY" "$D/cheb_eval.py" "$T/c10.tsv" "$T/a1.tsv") && "$PY" -c "import sys; w,b=map(float,sys.argv[1].split()); sys.exit(not (w < 1e-9 and b < 1e-8))" "$r"; then

@@ -420,10 +420,21 @@ static int fit_corrections(sv_slowform *F, double T, long n, const double *sn, d
    amplitudes vary with the slow vibration elements and mode shapes.
    F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
 #define SV_SLOW_FDEG 8
+/* Measured, Cases 1-8: with 1e-13 the same errors against the numerics (to
+   two digits) but Chebyshev coefficients of S_m, C_m up to 78 (Case 8) that
+   cancel; with 1e-8 at most 2.2; 1e-6 loses accuracy (Case 6 1.9e-6 ->
+   7.8e-6 of the response) */
+#define SV_SLOW_FAST_TSVD 1e-8
+#define SV_SLOW_FIT_NODES 1024 /* at most this many nodes in the fit */
 static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_error *err)
 {
     static const int harm[2][SV_SLOW_NH] = {{1, 2}, {0, 2}};
-    const long nn = n * NGL;
+    /* every node, or every stride-th where there are more than
+       SV_SLOW_FIT_NODES (the basis functions are exact at each node, so the
+       nodes need not resolve the fast phases: they only pin the slowly
+       varying coefficients; the residual's panels follow the fastest
+       frequency and a stiff beam has up to 4e6 nodes) */
+    const long nn = n * NGL, stride = (nn + SV_SLOW_FIT_NODES - 1) / SV_SLOW_FIT_NODES, nf_nodes = (nn + stride - 1) / stride;
     const double h = T / (double)n, wref = fmax(F->omega0[1], F->omega1[1]);
     F->nfd = SV_SLOW_FDEG + 1;
     for (int m = 0; m < 2; m++) {
@@ -431,21 +442,20 @@ static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_err
         basis_at(F, m, T, &bT);
         const int slow = fabs(bT.ph[0]) < SV_SLOW_SLOWPHASE;
         const int ns = (slow ? 1 : 2) * (SV_SLOW_EDEG + 1), nf = 2 * SV_SLOW_NH * (SV_SLOW_FDEG + 1);
-        const size_t rows = (size_t)(2 * nn), cols = (size_t)(ns + nf);
+        const size_t rows = (size_t)(2 * nf_nodes), cols = (size_t)(ns + nf);
         gsl_matrix *X = gsl_matrix_alloc(rows, cols), *cov = gsl_matrix_alloc(cols, cols);
         gsl_vector *yv = gsl_vector_alloc(rows), *cv = gsl_vector_alloc(cols), *res = gsl_vector_alloc(rows);
         gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(rows, cols);
         int rc = -1;
         if (X && cov && yv && cv && res && w) {
-            for (long kp = 0; kp < n; kp++)
-                for (int i = 0; i < NGL; i++) {
-                    const long node = kp * NGL + i;
+            for (long node = 0; node < nn; node += stride) {
+                    const long kp = node / NGL, i = node % NGL;
                     const double th = h * ((double)kp + gl_rule.xg[i]), sv = th / T;
                     mode_basis b, bv;
                     basis_at(F, m, th, &b);
                     basis_trig(&b);
                     basis_at(F, 1, th, &bv);
-                    size_t c = 0, r0 = (size_t)(2 * node), r1 = r0 + 1;
+                    size_t c = 0, r0 = (size_t)(2 * (node / stride)), r1 = r0 + 1;
                     double p = 1, dp = 0; /* s^k and its theta-derivative */
                     for (int k = 0; k <= SV_SLOW_EDEG; k++) {
                         /* W s^k sin phi, W s^k cos phi */
@@ -478,8 +488,11 @@ static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_err
                 }
             double chi2;
             size_t rank;
-            /* the j = 0 sine columns are zero: the truncated SVD drops them */
-            if (gsl_multifit_linear_tsvd(X, yv, 1e-13, cv, cov, &chi2, &rank, w) == 0 &&
+            /* the j = 0 sine columns are zero, and where the slew holds few
+               vibration cycles (Case 6: 1.8) the slow and fast bases nearly
+               overlap: the truncated SVD drops the directions below
+               SV_SLOW_FAST_TSVD of the largest singular value */
+            if (gsl_multifit_linear_tsvd(X, yv, SV_SLOW_FAST_TSVD, cv, cov, &chi2, &rank, w) == 0 &&
                 gsl_multifit_linear_residuals(X, yv, cv, res) == 0) {
                 size_t c = 0;
                 for (int k = 0; k <= SV_SLOW_EDEG; k++) {
@@ -496,8 +509,8 @@ static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_err
                     }
                 }
                 double ef = 0;
-                for (long node = 0; node < nn; node++)
-                    ef = fmax(ef, fabs(gsl_vector_get(res, (size_t)(2 * node))));
+                for (long r = 0; r < nf_nodes; r++)
+                    ef = fmax(ef, fabs(gsl_vector_get(res, (size_t)(2 * r))));
                 F->fit_e[m] = ef;
                 rc = 0;
             }

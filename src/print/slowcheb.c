@@ -94,6 +94,21 @@ void sv_slow_cheb(sv_buf *b, const sv_solution *s, int dec)
         snprintf(nm, sizeof nm, "S_%s", md); row(b, nm, F->S[m], F->ne, dec);
         snprintf(nm, sizeof nm, "C_%s", md); row(b, nm, F->C[m], F->ne, dec);
     }
+    if (F->nfd > 0) {
+        /* the consistent form's fast terms (slowform.h): q_m gains F_m */
+        sv_buf_puts(b, "# and q_m + F_m(s), F_m = sum_j B_mj(s) sin(j phi_v(s)) + D_mj(s) cos(j phi_v(s)):"
+                       " F_p j = 1, 2; F_v j = 0, 2\n");
+        for (int m = 0; m < 2; m++)
+            for (int h = 0; h < SV_SLOW_NH; h++) {
+                char nm[16];
+                if (F->fj[m][h] != 0) {
+                    snprintf(nm, sizeof nm, "B_%s%d", m ? "v" : "p", F->fj[m][h]);
+                    row(b, nm, F->fs[m][h], F->nfd, dec);
+                }
+                snprintf(nm, sizeof nm, "D_%s%d", m ? "v" : "p", F->fj[m][h]);
+                row(b, nm, F->fc[m][h], F->nfd, dec);
+            }
+    }
     if (F->nsh > 0) {
         row(b, "alpha_p", F->shp[1], F->nsh, dec);
         row(b, "alpha_v", F->shp[0], F->nsh, dec);
