@@ -648,6 +648,20 @@ $(R)/tex/consistmap.tex: $(R)/data/consistmap.tsv scripts/consistent_study.py
 	$(PY) scripts/consistent_study.py maptex $< > $@.tmp && mv $@.tmp $@
 $(R)/fig/consistmap.tex: $(R)/data/consistmap.tsv figures/consistmap.gp | deps-report
 	$(call gpfig,figures/consistmap.gp,; thr=$$(sed -n 's/^# threshold //p' $<))
+# issue 27 item 7: every closed form against the consistent numerics, Cases 1-8, both spans
+# (10 compare runs of the eight cases, about 1 s of CPU)
+FRAGS += $(R)/tex/consistforms.tex
+$(R)/tex/consistforms.tex: $(CASES:%=cases/case%.ini) $(SV) scripts/consistent_forms.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/consistent_forms.py $(SV) $(CASES:%=cases/case%.ini) > $@.tmp && mv $@.tmp $@
+# and Cases 1-4's consistent improved form beside the derived one (report/correctedforms.tex)
+FRAGS += $(R)/tex/consistappendix.tex
+$(R)/data/consform%.tex: cases/case%.ini $(SV)
+	@mkdir -p $(dir $@)
+	$(SV) solve $< --model consistent --form improved --format tex -o $@ 2>/dev/null
+$(R)/tex/consistappendix.tex: $(PCASES:%=$(R)/data/corrform%.tex) $(PCASES:%=$(R)/data/consform%.tex) scripts/consistent_forms.py scripts/forms_appendix.py
+	@mkdir -p $(dir $@)
+	$(PY) scripts/consistent_forms.py appendix $(R)/data > $@.tmp && mv $@.tmp $@
 # claim M4 (paper/claims.tsv) reads \csclaimu
 $(R)/tex/claimsverdicts.tex: $(R)/tex/consistent.tex
 # ---- issue 10: check --scan, --constants authors, --with-printed-rates (report/forensics.tex)
