@@ -4,13 +4,14 @@
 # spacecraft (sweep --random 200 --seed 7: about 13 s of CPU, the largest
 # single cost of the suite), checked row by row against compare and solve
 # run separately; and the same for the slow form (--model derived --form
-# improved, issue 18.5; about 6-10 s more; its false flags <= 15 %, 3 rows re-checked).  make test runs it on each build; make check does not
+# improved, issue 18.5; about 6-10 s more; its false flags <= 15 %, 3 rows re-checked),
+# and the consistent improved form's over one orbit (issue 27 item 5; about 31 s more).  make test runs it on each build; make check does not
 # (issue 17.13: make check under 100 s of CPU); tests/cli_warnings.sh keeps
 # the rest of the warning checks.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 8
+plan 9
 PY=$(command -v python3 || echo /usr/bin/python3)
 N=200
 "$S" sweep cases/case1.ini --random $N --seed 7 -j 2 > "$T/r.tsv" 2>/dev/null
@@ -100,3 +101,25 @@ while read -r path want_bad want_warn end; do
     if [ "$got_bad" = "$want_bad" ] && [ "$got_warn" = "$want_warn" ]; then n=$((n + 1)); else echo "# $path: bad $got_bad (tool $want_bad), warned $got_warn (tool $want_warn)"; fi
 done < "$T/irows.txt"
 [ "$n" = 3 ] && ok "3 rows of sweep --random --model derived --form improved: bad and warned as compare and solve say" "issue 18.5: two routes" || bad "slow-form rows against compare/solve" "issue 18.5" "$n of 3 agree"
+# issue 27 item 5: the consistent improved form's warnings over the span
+# compare --to orbit reports (sweep --random --to orbit judges them there):
+# catch >= 99 %, false flags <= 25 % (measured with seed 1, N = 1000:
+# 561/562 = 99.82 % [99.01, 100.00], 17/424 = 4.01 % [2.35, 6.34],
+# Clopper-Pearson 95 %; seed 7, N = 200: 109/109, 7/90 = 7.8 %)
+"$S" sweep cases/case1.ini --random $N --seed 7 --model consistent --form improved --to orbit -j 2 > "$T/co.tsv" 2>/dev/null
+sum=$(grep "^# summary: " "$T/co.tsv")
+"$PY" - "$T/co.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7 --model consistent --form improved --to orbit: $sum" "issue 27 item 5: catch >= 99 %, false flags <= 25 %" || bad "the consistent form's warnings over one orbit" "issue 27 item 5" "$sum"
+import re, sys
+lines = open(sys.argv[1]).read().splitlines()
+assert "# model: consistent" in lines[:3] and "# form: improved" in lines[:3], lines[:3]
+rows = [l.split("\t") for l in lines if not l.startswith("#")]
+ok = [r for r in rows if r[-1] == "ok"]
+bad = [r for r in ok if r[-3] == "1"]; good = [r for r in ok if r[-3] == "0"]
+w = lambda r: any(c not in ("-", "torus") for c in r[-2].split(","))
+caught = sum(w(r) for r in bad); flagged = sum(w(r) for r in good)
+m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good, (\d+) of them warned", [l for l in lines if l.startswith("# summary: ")][0])
+assert m and int(m.group(1)) == len(bad) and int(m.group(2)) == caught and int(m.group(4)) == len(good) and int(m.group(5)) == flagged, "summary != rows"
+assert len(bad) >= 50 and len(good) >= 50, (len(bad), len(good))
+assert caught >= 0.99 * len(bad), (caught, len(bad))
+assert flagged <= 0.25 * len(good), (flagged, len(good))
+PYEOF
