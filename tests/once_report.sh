@@ -13,14 +13,14 @@ T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 if ! command -v latexmk >/dev/null || ! command -v pdflatex >/dev/null || ! command -v gnuplot >/dev/null \
    || ! command -v pdftotext >/dev/null; then
     plan 9
-    skip "the PDFs (58 checks)" "latexmk, pdfTeX, gnuplot or pdftotext missing: the LaTeX fragments only"
+    skip "the PDFs (60 checks)" "latexmk, pdfTeX, gnuplot or pdftotext missing: the LaTeX fragments only"
     for k in 1 2 3 4 5 6 7 8; do
         "$S" solve cases/case$k.ini --format tex 2>/dev/null | grep -q '\\begin{align\*}' \
             && ok "case$k LaTeX fragment" "report fragments" || bad "case$k LaTeX fragment" "report fragments" "no align"
     done
     exit 0
 fi
-plan 58
+plan 60
 copy() {  # the sources as a clean checkout would have them
     mkdir -p "$1"
     if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
@@ -61,6 +61,10 @@ for d in report notes; do
     bl=$("$PY" scripts/blank_pages.py "$T/a/$d.pdf" | tail -1)
     k=$(echo "$bl" | sed -n 's/.*not ending a part: \([0-9]*\)$/\1/p')
     [ -n "$k" ] && [ "$k" -le 3 ] && ok "$d: at most 3 pages more than 40% blank inside a part ($bl)" "issue 13 layout" || bad "$d: half-empty pages" "issue 13 layout" "$bl"
+    # issue 30.7: no float between the two halves of a sentence at a page break
+    fs=$("$PY" scripts/float_splits.py "$T/a/$d.pdf")
+    echo "$fs" | tail -1 | grep -q ': 0 float splits$' && ok "$d: no float between the halves of a sentence ($(echo "$fs" | tail -1 | sed 's/.*: //'))" "issue 30.7 layout" \
+        || bad "$d: floats split sentences" "issue 30.7 layout" "$(echo "$fs" | head -2 | tr '\n' ' ')"
 done
 log="$T/a/build/report/latex-report/report.log"
 pdftotext "$T/a/report.pdf" "$T/r.txt"; pdftotext "$T/a/notes.pdf" "$T/n.txt"
