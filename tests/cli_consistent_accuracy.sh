@@ -18,11 +18,18 @@
 #      1-7 and 1.6e-3 in Case 8, 1.7e-3 near them (Case 1 epsilon 0.03 ...);
 #   2. never worse than the derived form's + MARGIN (rounding of equal
 #      errors);
-#   3. the jump at the slew end (largest of psi, psi', u, u') <= 1e-6.
+#   3. the jump at the slew end (largest of psi, psi', u, u') <= 1e-6;
+#   4. the foreshortening's terms at twice the vibration frequency, an
+#      independent route: (52)'s torus term at 2 Omega_v (solve --format
+#      json, torus_psi_amp / torus_u_amp; Lindstedt on the exact equations)
+#      against the amplitude at 2 Omega_v of the numerics after the slew (a
+#      least-squares fit of compare --format tsv over one orbit on the
+#      torus's frequencies), Cases 1, 6, 8, psi and u, within 1e-3 relative
+#      (measured 3e-9 .. 2.3e-5).
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 60
+plan 66
 /usr/bin/python3 - "$S" <<'PY'
 import json, re, subprocess, sys
 S = sys.argv[1]
@@ -58,4 +65,33 @@ for name, text in cases:
              ', '.join('%s %.2g vs %.2g%s' % (s, c, d, ' (measured exception)' if e else '') for s, c, d, e in wr)))
     j = max(r[span][0][1] for span in r)
     print('%s %s jump at the slew end %.2g <= %g [issue 27 item 2]' % ('PASS' if j <= JUMP else 'FAIL', name, j, JUMP))
+PY
+/usr/bin/python3 - "$S" <<'PY'
+import json, subprocess, sys
+import numpy as np
+S = sys.argv[1]
+for k in (1, 6, 8):
+    case = 'cases/case%d.ini' % k
+    sol = json.loads(subprocess.run([S, 'solve', case, '--model', 'consistent', '--form', 'improved', '--format', 'json'],
+                                    capture_output=True, text=True).stdout)
+    a = sol['after']
+    T, wv = sol['inputs']['delta_theta'], a['omega_v'] + a['dgamma_v']
+    tsv = subprocess.run([S, 'compare', case, '--model', 'consistent', '--form', 'improved', '--to', 'orbit', '--format', 'tsv',
+                          '--points', '40001'], capture_output=True, text=True).stdout
+    d = np.array([[float(x) for x in l.split()] for l in tsv.splitlines() if l and not l.startswith('#')])
+    d = d[d[:, 0] > T + 1e-9]
+    freqs = []
+    for w in [a['omega_p'] + a['dgamma_p'], wv] + a['torus_freq']:
+        if all(abs(w - f) > 1e-6 * max(1, w) for f in freqs):
+            freqs.append(w)
+    th = d[:, 0]
+    X = np.column_stack([np.ones_like(th)] + [f(w * th) for w in freqs for f in (np.sin, np.cos)])
+    k2 = min(range(len(freqs)), key=lambda i: abs(freqs[i] - 2 * wv))
+    t2 = min(range(len(a['torus_freq'])), key=lambda i: abs(a['torus_freq'][i] - 2 * wv))
+    for col, key in ((1, 'psi'), (4, 'u')):
+        c = np.linalg.lstsq(X, d[:, col], rcond=None)[0]
+        num, tor = np.hypot(c[1 + 2 * k2], c[2 + 2 * k2]), a['torus_%s_amp' % key][t2]
+        r = abs(num / tor - 1)
+        print('%s case%d: %s at 2 Omega_v after the slew, torus term %.4e, numerics %.4e (rel %.2g <= 1e-3) [issue 27 item 2: independent route]'
+              % ('PASS' if r <= 1e-3 else 'FAIL', k, key, tor, num, r))
 PY

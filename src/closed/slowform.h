@@ -64,10 +64,11 @@ typedef struct {
     /* the fast terms of each mode's correction (nfd > 0; the consistent
        model, slowfreq.h step 3): harmonics j = fj[m][h] of the vibration
        phase phi_v with polynomial amplitudes,
-         q_m += sum_h fs[m][h](s) sin(j phi_v) + fc[m][h](s) cos(j phi_v):
-       what the foreshortening's terms quadratic in the vibration force in
-       the pitch mode at 2 omega_v (and the gyroscopic terms at omega_v) and
-       in the vibration mode at 2 omega_v and 0 (j = 0: fc alone) */
+         q_m += sum_h fs[m][h](s) sin(j phi_v) + fc[m][h](s) cos(j phi_v),
+       j = 1, 2 (pitch), 0, 2 (vibration; j = 0: fc alone): the basis for
+       what the foreshortening's terms quadratic in the vibration (and the
+       gyroscopic ones) force at those frequencies, fitted with the elements
+       (slowfreq.c fit_nodes: the split between the two is the fit's) */
     int nfd;                             /* coefficients of each amplitude; 0: no fast terms */
     int fj[2][SV_SLOW_NH];
     double fs[2][SV_SLOW_NH][SV_SLOW_NC], fc[2][SV_SLOW_NH][SV_SLOW_NC];

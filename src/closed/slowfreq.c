@@ -418,6 +418,13 @@ static int fit_corrections(sv_slowform *F, double T, long n, const double *sn, d
    j = 1, 2 (pitch), 0, 2 (vibration), k <= SV_SLOW_FDEG: the forced response
    of q_m'' + omega_m^2 q_m = rho_m to rho_m's harmonics of phi_v, whose
    amplitudes vary with the slow vibration elements and mode shapes.
+   The split between the fast terms and the elements is the least-squares
+   one, not the physical forced response: over a slew of few vibration
+   cycles (Case 6: 1.8) the two bases nearly overlap, and at Delta theta
+   the fitted |B_p2, D_p2| are 40-940 times the torus's 2 Omega_v term of
+   (52) in Cases 1-8 (the sum q_m + F_m is what is right: the form against
+   the numerics, tests/cli_consistent_accuracy.sh; the physical 2 Omega_v
+   terms are (52)'s, checked there against the numerics' harmonic).
    F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
 #define SV_SLOW_FDEG 8
 /* Measured, Cases 1-8: with 1e-13 the same errors against the numerics (to

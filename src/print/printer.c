@@ -276,6 +276,19 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
     jarr(b, "G", a->G, 4);
     jnum(b, "dA_p", a->dA_p, 1); jnum(b, "dA_v", a->dA_v, 1);
     jnum(b, "dgamma_p", a->dgamma_p, 1); jnum(b, "dgamma_v", a->dgamma_v, 0);
+    if (a->nt > 0) {
+        /* the consistent improved form's forced torus terms of (52) (butenin.h):
+           psi += sum psi_amp sin(freq theta + psi_phase), u likewise */
+        sv_buf_puts(b, ",\n    ");
+        jarr(b, "torus_freq", a->tw, a->nt);
+        jarr(b, "torus_psi_amp", a->ta[0], a->nt);
+        jarr(b, "torus_psi_phase", a->tg[0], a->nt);
+        sv_buf_puts(b, "\n    ");
+        jarr(b, "torus_u_amp", a->ta[1], a->nt);
+        jarr(b, "torus_u_phase", a->tg[1], a->nt);
+        b->len -= 2; /* jarr's ", " after the last */
+        b->data[b->len] = '\0';
+    }
     sv_buf_puts(b, "}\n}\n");
 }
 
