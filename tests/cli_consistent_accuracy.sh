@@ -15,7 +15,8 @@
 #      fit_nodes) and (52) the torus's forced terms (afterslew.c
 #      sv_after_torus_terms).  Without them Case 6 was 0.022 and Case 8
 #      0.018 over 1/12 orbit; with them measured at most 2.4e-6 in Cases
-#      1-7 and 1.6e-3 in Case 8, 1.7e-3 near them (Case 1 epsilon 0.03 ...);
+#      1-7 and 1.6e-3 in Case 8, 2.9e-5 in the twelve near them (Case 1
+#      r_v 45); Case 8 with epsilon 0.03 (not in the list) 1.7e-3;
 #   2. never worse than the derived form's + MARGIN (rounding of equal
 #      errors);
 #   3. the jump at the slew end (largest of psi, psi', u, u') <= 1e-6;
