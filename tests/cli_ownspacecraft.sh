@@ -6,7 +6,7 @@
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 29
+plan 30
 # units in: 700000 m and 120 s read as 700 km and Delta theta = Omega 120 s
 sed 's/^altitude = .*/altitude = 700000 m/; s/^delta_theta = .*/delta_theta = 2 min/' cases/physical.ini > "$T/m.ini"
 sed 's/^altitude = .*/altitude = 700 km/; s/^delta_theta = .*/delta_theta = 120 s/' cases/physical.ini > "$T/km.ini"
@@ -56,8 +56,12 @@ v=$("$S" analytic "$RS" --points 3 2>&1 >/dev/null | tail -1)
   && ok "analytic of the resonant boom: the estimate's verdict and remedy on stderr" "issue 28 item 5" || bad "analytic verdict" "issue 28" "$v"
 "$S" compare "$RS" --format json 2>/dev/null | "$PY" -c 'import json,sys; v=json.load(sys.stdin)["verdict"]; assert not v["holds"] and v["better"]["model"] == "derived" and v["better"]["form"] == "improved" and v["tolerance"] == 0.05' \
   && ok "compare --format json: the verdict object" "issue 28 item 5" || bad "json verdict" "issue 28" "no verdict object"
-! "$S" compare cases/case1.ini 2>&1 | grep -q verdict && ok "a [spacecraft] case without --tolerance: no verdict (outputs as before)" "brief: byte for byte" \
-  || bad "no verdict" "brief" "a verdict line"
+v=$("$S" compare cases/case3.ini 2>/dev/null | tail -1)
+[[ $v == "verdict: the closed form does not hold on this case: measured error 0.1"*" of the response in psi (tolerance 0.05); use --model "* ]] \
+  && ok "a [spacecraft] case without --tolerance: compare still ends with the verdict (Case 3's paper form, error 0.109 > 5 %)" "issue 28 item 5" \
+  || bad "case 3 verdict" "issue 28 item 5" "$v"
+"$S" compare cases/case1.ini --format tsv 2>&1 >/dev/null | grep -q verdict && bad "tsv verdict" "issue 28" "a verdict on stderr without --tolerance" \
+  || ok "compare --format tsv of a [spacecraft] case: no verdict on stderr without --tolerance" "issue 28 item 5"
 expect_error "--tolerance 0" "compare: --tolerance: '0' is not a fraction in (0, 1]" compare cases/case1.ini --tolerance 0
 # sweep over what the engineer controls (issue 28 item 4): a point of the grid against compare of the same file
 sed 's/^delta_theta = .*/delta_theta = 60 s/; s/^EI = .*/EI = 3000 N m^2/' cases/boom.ini > "$T/b60.ini"
