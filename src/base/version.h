@@ -5,5 +5,5 @@
  * of CHANGELOG.md is another. */
 #ifndef SV_VERSION_H
 #define SV_VERSION_H
-#define SV_VERSION "1.1.0"
+#define SV_VERSION "1.2.0"
 #endif
