@@ -84,9 +84,9 @@ want=$(printf '%s\n' $cmds --help --version | sort | tr '\n' ' ')
     || bad "completion of the commands" "issue 29.3 completion" "got '$r', want '$want'"
 r1=$(comp slewvop solve cases/case1.ini --for); r2=$(comp slewvop solve cases/case1.ini --format "")
 r3=$(comp slewvop compare cases/case1.ini --model ""); r4=$(comp slewvop solve cases/cas)
-[ "$r1" = "--form --format " ] && [ "$r2" = "json paper tex " ] && [ "$r3" = "consistent derived full paper " ] \
+[ "$r1" = "--form --format " ] && [ "$r2" = "cheb json paper tex " ] && [ "$r3" = "consistent derived full paper " ] \
     && [[ " $r4 " == *" cases/case1.ini "* ]] \
-    && ok "completion: solve --for -> --form --format; --format -> paper json tex; compare --model -> 4 models; case files" "issue 29.3 completion" \
+    && ok "completion: solve --for -> --form --format; --format -> paper json tex cheb; compare --model -> 4 models; case files" "issue 29.3 completion" \
     || bad "completion of options, values, files" "issue 29.3 completion" "'$r1' | '$r2' | '$r3' | '${r4:0:80}'"
 
 # ---- a C program against the installed library, through pkg-config
