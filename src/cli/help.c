@@ -107,7 +107,7 @@ static const char help_solve[] =
     "                  Also for analytic and trace.  Which to use: for one's own\n"
     "                  spacecraft --model consistent --form improved (the most\n"
     "                  faithful physics; against its numerics over one orbit\n"
-    "                  within 2.4e-6 of the response in Cases 1-7, 0.0010 in\n"
+    "                  within 2.0e-6 of the response in Cases 1-7, 0.0010 in\n"
     "                  Case 8; the derived form 0.064-0.41);\n"
     "                  to reproduce the paper --model paper --form paper.\n"
     "  --form paper|improved\n"
