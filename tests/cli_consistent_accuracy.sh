@@ -26,11 +26,14 @@
 #      against the amplitude at 2 Omega_v of the numerics after the slew (a
 #      least-squares fit of compare --format tsv over one orbit on the
 #      torus's frequencies), Cases 1, 6, 8, psi and u, within 1e-3 relative
-#      (measured 3e-9 .. 2.3e-5).
+#      (measured 3e-9 .. 2.3e-5);
+#   5. the README's table of the closed forms against the consistent
+#      numerics (4 rows, Cases 1-8) and solve --help's recommendation are
+#      typed by hand: each figure within 5 % of the one measured in 1-2.
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 66
+plan 68
 /usr/bin/python3 - "$S" <<'PY'
 import json, re, subprocess, sys
 S = sys.argv[1]
@@ -49,8 +52,13 @@ def cmp(text, span, closed):
         return None
     d = json.loads(p.stdout)
     return max(d['psi']['relative'], d['u']['relative']), max(abs(v) for v in d['jump'].values())
+M = {}  # Cases 1-8: (form, span) -> the worst of psi, u per case, for the README and --help checks below
 for name, text in cases:
     r = {span: (cmp(text, span, None), cmp(text, span, 'derived')) for span in ('twelfth', 'orbit')}
+    if ' ' not in name and all(c is not None and d is not None for c, d in r.values()):
+        for span in r:
+            M.setdefault(('consistent', span), []).append(r[span][0][0])
+            M.setdefault(('derived', span), []).append(r[span][1][0])
     if any(c is None or d is None for c, d in r.values()):
         for _ in range(3):
             print('FAIL %s: compare failed [issue 27 item 2]' % name)
@@ -66,6 +74,34 @@ for name, text in cases:
              ', '.join('%s %.2g vs %.2g%s' % (s, c, d, ' (measured exception)' if e else '') for s, c, d, e in wr)))
     j = max(r[span][0][1] for span in r)
     print('%s %s jump at the slew end %.2g <= %g [issue 27 item 2]' % ('PASS' if j <= JUMP else 'FAIL', name, j, JUMP))
+# the figures typed into the README's table ("Which model and form to use") and solve --help's
+# recommendation are these measurements: each within 5 % of the value measured here (2 digits typed)
+near = lambda typed, m: m > 0 and abs(typed / m - 1) <= 0.05
+SPAN = {'1/12 orbit': 'twelfth', 'one orbit': 'orbit'}
+rows, why = {}, []
+for line in open('README.md', encoding='utf-8'):
+    mt = re.match(r'\s*\|\s*(consistent|derived) form, (1/12 orbit|one orbit)\s*\|(.*)\|\s*$', line)
+    if mt:
+        rows[mt.group(1), SPAN[mt.group(2)]] = [float(x) for x in mt.group(3).split('|')]
+for key in sorted(M):
+    got = M[key]
+    if len(got) != 8 or key not in rows or len(rows[key]) != 8:
+        why.append('%s %s: %d measured, README row %s' % (key + (len(got), rows.get(key))))
+    else:
+        why += ['%s %s case%d: README %g, measured %.2g' % (key + (k + 1, t, m))
+                for k, (t, m) in enumerate(zip(rows[key], got)) if not near(t, m)]
+print('%s the README table of the closed forms against the consistent numerics is the measured one (4 rows, '
+      'Cases 1-8, within 5 %%)%s [standard: numbers from measured data]' % ('FAIL' if why else 'PASS', ': ' + '; '.join(why) if why else ''))
+h = ' '.join(subprocess.run([S, 'solve', '--help'], capture_output=True, text=True).stdout.split())
+mh = re.search(r'over one orbit within (\S+) of the response in Cases 1-7, (\S+) in Case 8; the derived form ([\d.]+)-([\d.]+)\)', h)
+co, do = M.get(('consistent', 'orbit'), []), M.get(('derived', 'orbit'), [])
+okh = bool(mh) and len(co) == 8 and len(do) == 8
+if okh:
+    a, b, lo, hi = map(float, mh.groups())
+    okh = near(a, max(co[:7])) and near(b, co[7]) and near(lo, min(do)) and near(hi, max(do))
+print('%s solve --help: the recommendation\'s figures over one orbit are the measured ones (%s; measured %s, %s, %s-%s)'
+      ' [standard: numbers from measured data]' % ('PASS' if okh else 'FAIL', mh.group(0)[:90] if mh else 'sentence not found',
+      *(('%.2g' % x) for x in ((max(co[:7]), co[7], min(do), max(do)) if len(co) == 8 and len(do) == 8 else (0, 0, 0, 0)))))
 PY
 /usr/bin/python3 - "$S" <<'PY'
 import json, subprocess, sys
