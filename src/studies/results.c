@@ -186,6 +186,28 @@ static void tstats(sv_buf *b, const char *label, const sv_err_stats *s)
                   after, s->amplitude, s->relative);
 }
 
+/* compare --format tsv: the series, with units out (physout.h) the same
+   columns in s, deg and m after them (k NULL: none) */
+static void compare_tsv(sv_buf *b, const sv_comparison *cmp, const sv_out_scale *k)
+{
+    sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin");
+    if (k) /* units out (physout.h): the same columns in s, deg and m after them */
+        sv_buf_printf(b, " t%s psi_num%s psi_ana%s psi_lin%s tip_num%s tip_ana%s tip_lin%s", sv_out_suffix(SV_OUT_S),
+                      sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG),
+                      sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M));
+    sv_buf_puts(b, "\n");
+    for (size_t j = 0; j < cmp->n; j++) {
+        sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", cmp->theta[j], cmp->num[j][0],
+                      cmp->ana[j][0], cmp->lin[j][0], cmp->num[j][2], cmp->ana[j][2], cmp->lin[j][2]);
+        if (k)
+            sv_buf_printf(b, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", sv_out(k, SV_OUT_S, cmp->theta[j]),
+                          sv_out(k, SV_OUT_DEG, cmp->num[j][0]), sv_out(k, SV_OUT_DEG, cmp->ana[j][0]),
+                          sv_out(k, SV_OUT_DEG, cmp->lin[j][0]), sv_out(k, SV_OUT_M, cmp->num[j][2]),
+                          sv_out(k, SV_OUT_M, cmp->ana[j][2]), sv_out(k, SV_OUT_M, cmp->lin[j][2]));
+        sv_buf_puts(b, "\n");
+    }
+}
+
 void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const char *name, double end,
                         long points, const sv_comparison *cmp, sv_consts_set consts, const sv_out_scale *k)
 {
@@ -231,22 +253,7 @@ void sv_results_compare(sv_buf *b, sv_cmp_format f, const char *casefile, const 
         }
         sv_buf_puts(b, "}\n");
     } else if (f == SV_CMP_TSV) {
-        sv_buf_puts(b, "# theta psi_num psi_ana psi_lin u_num u_ana u_lin");
-        if (k) /* units out (physout.h): the same columns in s, deg and m after them */
-            sv_buf_printf(b, " t%s psi_num%s psi_ana%s psi_lin%s tip_num%s tip_ana%s tip_lin%s", sv_out_suffix(SV_OUT_S),
-                          sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG), sv_out_suffix(SV_OUT_DEG),
-                          sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M), sv_out_suffix(SV_OUT_M));
-        sv_buf_puts(b, "\n");
-        for (size_t j = 0; j < cmp->n; j++) {
-            sv_buf_printf(b, "%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", cmp->theta[j], cmp->num[j][0],
-                          cmp->ana[j][0], cmp->lin[j][0], cmp->num[j][2], cmp->ana[j][2], cmp->lin[j][2]);
-            if (k)
-                sv_buf_printf(b, "\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g\t%.17g", sv_out(k, SV_OUT_S, cmp->theta[j]),
-                              sv_out(k, SV_OUT_DEG, cmp->num[j][0]), sv_out(k, SV_OUT_DEG, cmp->ana[j][0]),
-                              sv_out(k, SV_OUT_DEG, cmp->lin[j][0]), sv_out(k, SV_OUT_M, cmp->num[j][2]),
-                              sv_out(k, SV_OUT_M, cmp->ana[j][2]), sv_out(k, SV_OUT_M, cmp->lin[j][2]));
-            sv_buf_puts(b, "\n");
-        }
+        compare_tsv(b, cmp, k);
     } else {
         /* a reading other than the default is named (the default line stays as it was) */
         char reading[160] = "";
