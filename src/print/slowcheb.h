@@ -17,7 +17,10 @@
  * printed lines are the whole form:
  *   psi = c_psi + q_p + alpha_p(s) q_v + sum_i A1i sin(omega_i theta + gamma_i)
  *   u   = c_u + alpha_v(s) q_p + q_v + sum_i A2i sin(omega_i theta + gamma_i)
- *   q_m = W_m(s) [S_m(s) sin phi_m(s) + C_m(s) cos phi_m(s)].
+ *   q_m = W_m(s) [S_m(s) sin phi_m(s) + C_m(s) cos phi_m(s)],
+ * and where the form has fast terms (the consistent model, slowform.h nfd)
+ * q_m gains F_m(s) = sum_j B_mj(s) sin(j phi_v) + D_mj(s) cos(j phi_v)
+ * (rows B_mj, D_mj; j = 1, 2 for p, 0, 2 for v, no B_v0).
  * Contract: formatting only; s->sf.on (the caller refuses the format
  * otherwise).  Same input, same bytes. */
 #ifndef SV_SLOWCHEB_H

@@ -18,7 +18,7 @@
  *                and Hz, its pitch constant in deg and tip constant in m,
  *                after the slew the pitch amplitude A_p* in deg and the tip
  *                amplitude l A_v* in m; tex: the same as a paragraph; JSON:
- *                the object's last key "physical" (Omega_rad_s,
+ *                the object's last key "physical" (Omega_rad_s, l_m,
  *                delta_theta_s, during {omega_p_rad_s, omega_p_hz,
  *                omega_v_rad_s, omega_v_hz, psi_const_deg, tip_const_m},
  *                after {the same, A_p_deg, tip_amplitude_m})
