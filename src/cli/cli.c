@@ -935,26 +935,16 @@ static void add_verdict(const opts *o, const sv_case *c, const sv_solve_opts *so
         cli_warn(held, "slewvop: verdict: %s: %s\n", o->pos[0], v.text);
     } else if (f == SV_CMP_TEXT) {
         sv_buf_printf(b, "verdict: %s\n", v.text);
-    } else { /* before the object's closing brace */
-        size_t end_at = b->len;
-        while (end_at > at && b->data[end_at - 1] != '}')
-            end_at--;
-        if (end_at == at || b->oom)
-            return;
-        size_t tl = b->len - (end_at - 1);
-        char *tail = malloc(tl + 1);
-        if (!tail)
-            return;
-        memcpy(tail, b->data + end_at - 1, tl);
-        tail[tl] = '\0';
-        b->len = end_at - 1;
-        while (b->len > at && (b->data[b->len - 1] == '\n' || b->data[b->len - 1] == ' '))
-            b->len--;
-        sv_buf_puts(b, ",\n  ");
-        sv_verdict_json(b, &v);
-        sv_buf_puts(b, "\n");
-        sv_buf_puts(b, tail);
-        free(tail);
+    } else { /* before the object's closing brace (physout.h) */
+        sv_buf vj;
+        sv_buf_init(&vj);
+        sv_verdict_json(&vj, &v);
+        sv_buf_puts(&vj, "\n");
+        if (vj.oom || !vj.data)
+            b->oom = 1;
+        else
+            sv_json_insert_key(b, at, ",\n  ", vj.data);
+        sv_buf_free(&vj);
     }
 }
 

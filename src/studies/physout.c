@@ -35,7 +35,7 @@ void sv_physout_state_table(sv_buf *b, const sv_out_scale *k, const double *thet
     }
 }
 
-void sv_json_insert_key(sv_buf *b, size_t at, const char *ins)
+void sv_json_insert_key(sv_buf *b, size_t at, const char *sep, const char *ins)
 {
     size_t p = b->len;
     while (p > at && b->data[p - 1] != '}')
@@ -48,15 +48,27 @@ void sv_json_insert_key(sv_buf *b, size_t at, const char *ins)
         h--;
     size_t tl = b->len - h;
     char *tail = malloc(tl + 1);
-    if (!tail)
+    if (!tail) {
+        b->oom = 1; /* the key is missing: sv_buf_commit refuses the output */
         return;
+    }
     memcpy(tail, b->data + h, tl);
     tail[tl] = '\0';
     b->len = h;
-    sv_buf_puts(b, ", ");
+    sv_buf_puts(b, sep);
     sv_buf_puts(b, ins);
     sv_buf_puts(b, tail);
     free(tail);
+}
+
+/* ins's text into b's object at, its failure b's (physout.h) */
+static void insert_buf(sv_buf *b, size_t at, sv_buf *in)
+{
+    if (in->oom || !in->data)
+        b->oom = 1;
+    else
+        sv_json_insert_key(b, at, ", ", in->data);
+    sv_buf_free(in);
 }
 
 /* one key "NAME_SUFFIX": the value in that unit */
@@ -132,8 +144,7 @@ void sv_physout_solve(sv_buf *b, const sv_out_scale *k, const sv_solution *s, sv
         sv_buf_puts(&in, ", \"after\": ");
         phase_json(&in, k, &ph[1]);
         sv_buf_puts(&in, "}");
-        sv_json_insert_key(b, 0, in.data ? in.data : "");
-        sv_buf_free(&in);
+        insert_buf(b, 0, &in);
         return;
     }
     const int tex = layout == SV_PHYS_TEX;
@@ -200,6 +211,5 @@ void sv_physout_compare(sv_buf *b, sv_cmp_format f, const sv_out_scale *k, doubl
     stats_json(&in, k, "psi_deg", SV_OUT_DEG, &cmp->lin_psi, 1);
     stats_json(&in, k, "tip_m", SV_OUT_M, &cmp->lin_u, 0);
     sv_buf_puts(&in, "}}");
-    sv_json_insert_key(b, at, in.data ? in.data : "");
-    sv_buf_free(&in);
+    insert_buf(b, at, &in);
 }

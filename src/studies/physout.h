@@ -47,8 +47,10 @@ void sv_physout_solve(sv_buf *b, const sv_out_scale *k, const sv_solution *s, sv
    starts at b->data + at (before its closing brace); TSV: nothing */
 void sv_physout_compare(sv_buf *b, sv_cmp_format f, const sv_out_scale *k, double end, const sv_comparison *cmp,
                         size_t at);
-/* insert ", " ins before the last closing brace of the JSON object that
-   starts at b->data + at (the verdict and units out share it) */
-void sv_json_insert_key(sv_buf *b, size_t at, const char *ins);
+/* insert sep ins before the last closing brace of the JSON object that
+   starts at b->data + at, the white space before that brace kept after ins
+   (the verdict and units out share it); out of memory: b->oom, so that
+   sv_buf_commit refuses the output rather than write it without the key */
+void sv_json_insert_key(sv_buf *b, size_t at, const char *sep, const char *ins);
 
 #endif
