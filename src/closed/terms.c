@@ -83,6 +83,25 @@ static double q(const sv_solution *s, const char *name)
     return v;
 }
 
+/* a term A sin(w theta + g) of mode md ("f4".."f9", "t1".."t<nt>"): its
+   numbers by name (ph.ex.md.amp, .freq, .phase); 1 unless its amplitude
+   rounds to zero at dec decimals */
+static int sine_term(const sv_solution *s, const char *ph, const char *ex, const char *md, int dec, sv_term *t)
+{
+    memset(t, 0, sizeof *t);
+    snprintf(t->mode, sizeof t->mode, "%s", md);
+    char base[24];
+    snprintf(base, sizeof base, "%s.%s.%s", ph, ex, md);
+    snprintf(t->ncoef, sizeof t->ncoef, "%s.amp", base);
+    snprintf(t->nfreq, sizeof t->nfreq, "%s.freq", base);
+    snprintf(t->nphase, sizeof t->nphase, "%s.phase", base);
+    t->has_coef = t->has_sin = 1;
+    t->coef = q(s, t->ncoef);
+    t->freq = q(s, t->nfreq);
+    t->phase = q(s, t->nphase);
+    return !rounds_to_zero(t->coef, dec);
+}
+
 int sv_terms(const sv_solution *s, int after, int is_u, int dec, sv_term out[SV_MAXTERMS])
 {
     const char *ph = after ? "after" : "during", *ex = is_u ? "u" : "psi";
@@ -138,41 +157,19 @@ int sv_terms(const sv_solution *s, int after, int is_u, int dec, sv_term out[SV_
         }
         out[n++] = t;
     }
-    /* (52)'s forced torus terms (the consistent improved form) */
+    /* (52)'s forced torus terms t1..t<nt> (the consistent improved form) */
     for (int k = 0; after && k < s->a.nt && n < SV_MAXTERMS; k++) {
-        memset(&t, 0, sizeof t);
-        snprintf(t.mode, sizeof t.mode, "t%d", (k + 1) % 100);
-        char base[24];
-        snprintf(base, sizeof base, "%s.%s.t%d", ph, ex, (k + 1) % 100);
-        snprintf(t.ncoef, sizeof t.ncoef, "%s.amp", base);
-        snprintf(t.nfreq, sizeof t.nfreq, "%s.freq", base);
-        snprintf(t.nphase, sizeof t.nphase, "%s.phase", base);
-        t.has_coef = t.has_sin = 1;
-        t.coef = q(s, t.ncoef);
-        t.freq = q(s, t.nfreq);
-        t.phase = q(s, t.nphase);
-        if (!rounds_to_zero(t.coef, dec))
+        char md[8];
+        snprintf(md, sizeof md, "t%d", (k + 1) % 100);
+        if (sine_term(s, ph, ex, md, dec, &t))
             out[n++] = t;
     }
     /* forced components i = 4..9 (i = 3 is in the constant) */
-    if (!after) {
-        for (int i = 4; i <= 9; i++) {
-            memset(&t, 0, sizeof t);
-            t.mode[0] = 'f';
-            t.mode[1] = (char)('0' + i);
-            t.mode[2] = '\0';
-            char base[24];
-            snprintf(base, sizeof base, "%s.%s.f%d", ph, ex, i);
-            snprintf(t.ncoef, sizeof t.ncoef, "%s.amp", base);
-            snprintf(t.nfreq, sizeof t.nfreq, "%s.freq", base);
-            snprintf(t.nphase, sizeof t.nphase, "%s.phase", base);
-            t.has_coef = t.has_sin = 1;
-            t.coef = q(s, t.ncoef);
-            t.freq = q(s, t.nfreq);
-            t.phase = q(s, t.nphase);
-            if (!rounds_to_zero(t.coef, dec))
-                out[n++] = t;
-        }
+    for (int i = 4; !after && i <= 9; i++) {
+        char md[8];
+        snprintf(md, sizeof md, "f%d", i);
+        if (sine_term(s, ph, ex, md, dec, &t))
+            out[n++] = t;
     }
     return n;
 }

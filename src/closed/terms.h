@@ -16,7 +16,7 @@
 #include "butenin.h"
 
 typedef struct {
-    char mode[8];   /* "const", "p", "v", "f4".."f9" */
+    char mode[8];   /* "const", "p", "v", "f4".."f9", "t1".."t24" */
     int has_coef, has_group, has_sin;
     double coef, slope, amp, freq, phase;
     /* names of the numbers: coef (or product/amp), slope, amp, freq, phase */
