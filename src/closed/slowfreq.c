@@ -427,6 +427,47 @@ static int fit_corrections(sv_slowform *F, double T, long n, const double *sn, d
    terms are (52)'s, checked there against the numerics' harmonic).
    F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
 #define SV_SLOW_FDEG 8
+/* fit_nodes's two rows r0 (eta_m) and r0 + 1 (eta_m' / wref) of the design
+   matrix X at theta th: the slow basis W_m s^k {sin, cos} phi_m (cos alone
+   for a slow phase), then the fast one s^k {sin, cos}(j phi_v), j = harm[h] */
+static void fit_rows(const sv_slowform *F, int m, int slow, const int harm[SV_SLOW_NH], double T, double th,
+                     double wref, gsl_matrix *X, size_t r0)
+{
+    const double sv = th / T;
+    mode_basis b, bv;
+    basis_at(F, m, th, &b);
+    basis_trig(&b);
+    basis_at(F, 1, th, &bv);
+    size_t c = 0, r1 = r0 + 1;
+    double p = 1, dp = 0; /* s^k and its theta-derivative */
+    for (int k = 0; k <= SV_SLOW_EDEG; k++) {
+        /* W s^k sin phi, W s^k cos phi */
+        const double g = b.W[0] * p, dg = b.W[1] * p + b.W[0] * dp;
+        if (!slow) {
+            gsl_matrix_set(X, r0, c, g * b.sn);
+            gsl_matrix_set(X, r1, c++, (dg * b.sn + g * b.ph[1] * b.cs) / wref);
+        }
+        gsl_matrix_set(X, r0, c, g * b.cs);
+        gsl_matrix_set(X, r1, c++, (dg * b.cs - g * b.ph[1] * b.sn) / wref);
+        dp = (double)(k + 1) * p / T;
+        p *= sv;
+    }
+    for (int hh = 0; hh < SV_SLOW_NH; hh++) {
+        const double j = harm[hh], P = j * bv.ph[0], dP = j * bv.ph[1];
+        const double sn = sin(P), cs = cos(P);
+        p = 1;
+        dp = 0;
+        for (int k = 0; k <= SV_SLOW_FDEG; k++) {
+            gsl_matrix_set(X, r0, c, p * sn);
+            gsl_matrix_set(X, r1, c++, (dp * sn + p * dP * cs) / wref);
+            gsl_matrix_set(X, r0, c, p * cs);
+            gsl_matrix_set(X, r1, c++, (dp * cs - p * dP * sn) / wref);
+            dp = (double)(k + 1) * p / T;
+            p *= sv;
+        }
+    }
+}
+
 /* Measured, Cases 1-8: with 1e-13 the same errors against the numerics (to
    two digits) but Chebyshev coefficients of S_m, C_m up to 78 (Case 8) that
    cancel; with 1e-8 at most 2.2; 1e-6 loses accuracy (Case 6 1.9e-6 ->
@@ -456,43 +497,13 @@ static int fit_nodes(sv_slowform *F, double T, long n, const double *eta, sv_err
         int rc = -1;
         if (X && cov && yv && cv && res && w) {
             for (long node = 0; node < nn; node += stride) {
-                    const long kp = node / NGL, i = node % NGL;
-                    const double th = h * ((double)kp + gl_rule.xg[i]), sv = th / T;
-                    mode_basis b, bv;
-                    basis_at(F, m, th, &b);
-                    basis_trig(&b);
-                    basis_at(F, 1, th, &bv);
-                    size_t c = 0, r0 = (size_t)(2 * (node / stride)), r1 = r0 + 1;
-                    double p = 1, dp = 0; /* s^k and its theta-derivative */
-                    for (int k = 0; k <= SV_SLOW_EDEG; k++) {
-                        /* W s^k sin phi, W s^k cos phi */
-                        const double g = b.W[0] * p, dg = b.W[1] * p + b.W[0] * dp;
-                        if (!slow) {
-                            gsl_matrix_set(X, r0, c, g * b.sn);
-                            gsl_matrix_set(X, r1, c++, (dg * b.sn + g * b.ph[1] * b.cs) / wref);
-                        }
-                        gsl_matrix_set(X, r0, c, g * b.cs);
-                        gsl_matrix_set(X, r1, c++, (dg * b.cs - g * b.ph[1] * b.sn) / wref);
-                        dp = (double)(k + 1) * p / T;
-                        p *= sv;
-                    }
-                    for (int hh = 0; hh < SV_SLOW_NH; hh++) {
-                        const double j = harm[m][hh], P = j * bv.ph[0], dP = j * bv.ph[1];
-                        const double sn = sin(P), cs = cos(P);
-                        p = 1;
-                        dp = 0;
-                        for (int k = 0; k <= SV_SLOW_FDEG; k++) {
-                            gsl_matrix_set(X, r0, c, p * sn);
-                            gsl_matrix_set(X, r1, c++, (dp * sn + p * dP * cs) / wref);
-                            gsl_matrix_set(X, r0, c, p * cs);
-                            gsl_matrix_set(X, r1, c++, (dp * cs - p * dP * sn) / wref);
-                            dp = (double)(k + 1) * p / T;
-                            p *= sv;
-                        }
-                    }
-                    gsl_vector_set(yv, r0, eta[node * 6 + 3 * m]);
-                    gsl_vector_set(yv, r1, eta[node * 6 + 3 * m + 1] / wref);
-                }
+                const long kp = node / NGL, i = node % NGL;
+                const double th = h * ((double)kp + gl_rule.xg[i]);
+                const size_t r0 = (size_t)(2 * (node / stride)), r1 = r0 + 1;
+                fit_rows(F, m, slow, harm[m], T, th, wref, X, r0);
+                gsl_vector_set(yv, r0, eta[node * 6 + 3 * m]);
+                gsl_vector_set(yv, r1, eta[node * 6 + 3 * m + 1] / wref);
+            }
             double chi2;
             size_t rank;
             /* the j = 0 sine columns are zero, and where the slew holds few
