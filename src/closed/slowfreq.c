@@ -398,35 +398,7 @@ static int fit_corrections(sv_slowform *F, double T, long n, const double *sn, d
     return 0;
 }
 
-/* The consistent model's corrections fitted at every node, with fast terms
-   (slowform.h nfd).  The foreshortening makes the residual quadratic in the
-   vibration: the kinetic energy's u'^2, u u'' terms of the inextensible
-   beam (stated.h, the O(u^2) terms of T and V) give the pitch equation a
-   forcing at 2 omega_v (and its mean), and the gyroscopic c1 u' of
-   (38)-(39) one at omega_v; the vibration equation gets its own u u'',
-   u'^2 terms at 2 omega_v and 0.  The Green's function carries them in
-   eta (the correction at the nodes, exact there to the passes' convergence),
-   but the elements X_m, Y_m of a mode then oscillate at the difference of
-   the frequencies, which the polynomials of degree SV_SLOW_EDEG in s do not
-   follow: fitted as they were (fit_corrections), eta's velocity at Delta
-   theta was off by the fast part's 2 omega_v B (Case 6: 2e-3 in psi'), and
-   the continuity step (5) spread that over the whole slew as s^2 terms
-   (0.022 of the response over 1/12 orbit).  Here eta_m and eta_m' at every
-   node are fitted jointly (least squares, the velocity rows divided by
-   omega_v) by the slow basis W_m s^k {sin, cos} phi_m (cos alone for a slow
-   phase, as fit_corrections) and the fast one s^k {sin, cos}(j phi_v),
-   j = 1, 2 (pitch), 0, 2 (vibration), k <= SV_SLOW_FDEG: the forced response
-   of q_m'' + omega_m^2 q_m = rho_m to rho_m's harmonics of phi_v, whose
-   amplitudes vary with the slow vibration elements and mode shapes.
-   The split between the fast terms and the elements is the least-squares
-   one, not the physical forced response: over a slew of few vibration
-   cycles (Case 6: 1.8) the two bases nearly overlap, and at Delta theta
-   the fitted |B_p2, D_p2| are 40-940 times the torus's 2 Omega_v term of
-   (52) in Cases 1-8 (the sum q_m + F_m is what is right: the form against
-   the numerics, tests/cli_consistent_accuracy.sh; the physical 2 Omega_v
-   terms are (52)'s, checked there against the numerics' harmonic).
-   F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
-#define SV_SLOW_FDEG 8
+#define SV_SLOW_FDEG 8 /* the degree in s of the fast terms' amplitudes (fit_nodes) */
 /* fit_nodes's two rows r0 (eta_m) and r0 + 1 (eta_m' / wref) of the design
    matrix X at theta th: the slow basis W_m s^k {sin, cos} phi_m (cos alone
    for a slow phase), then the fast one s^k {sin, cos}(j phi_v), j = harm[h] */
@@ -468,6 +440,34 @@ static void fit_rows(const sv_slowform *F, int m, int slow, const int harm[SV_SL
     }
 }
 
+/* The consistent model's corrections fitted at every node, with fast terms
+   (slowform.h nfd).  The foreshortening makes the residual quadratic in the
+   vibration: the kinetic energy's u'^2, u u'' terms of the inextensible
+   beam (stated.h, the O(u^2) terms of T and V) give the pitch equation a
+   forcing at 2 omega_v (and its mean), and the gyroscopic c1 u' of
+   (38)-(39) one at omega_v; the vibration equation gets its own u u'',
+   u'^2 terms at 2 omega_v and 0.  The Green's function carries them in
+   eta (the correction at the nodes, exact there to the passes' convergence),
+   but the elements X_m, Y_m of a mode then oscillate at the difference of
+   the frequencies, which the polynomials of degree SV_SLOW_EDEG in s do not
+   follow: fitted as they were (fit_corrections), eta's velocity at Delta
+   theta was off by the fast part's 2 omega_v B (Case 6: 2e-3 in psi'), and
+   the continuity step (5) spread that over the whole slew as s^2 terms
+   (0.022 of the response over 1/12 orbit).  Here eta_m and eta_m' at every
+   node are fitted jointly (least squares, the velocity rows divided by
+   omega_v) by the slow basis W_m s^k {sin, cos} phi_m (cos alone for a slow
+   phase, as fit_corrections) and the fast one s^k {sin, cos}(j phi_v),
+   j = 1, 2 (pitch), 0, 2 (vibration), k <= SV_SLOW_FDEG: the forced response
+   of q_m'' + omega_m^2 q_m = rho_m to rho_m's harmonics of phi_v, whose
+   amplitudes vary with the slow vibration elements and mode shapes.
+   The split between the fast terms and the elements is the least-squares
+   one, not the physical forced response: over a slew of few vibration
+   cycles (Case 6: 1.8) the two bases nearly overlap, and at Delta theta
+   the fitted |B_p2, D_p2| are 40-940 times the torus's 2 Omega_v term of
+   (52) in Cases 1-8 (the sum q_m + F_m is what is right: the form against
+   the numerics, tests/cli_consistent_accuracy.sh; the physical 2 Omega_v
+   terms are (52)'s, checked there against the numerics' harmonic).
+   F->fit_e[m] the fit's largest error of eta_m.  Returns 0, or -1 with err. */
 /* Measured, Cases 1-8: with 1e-13 the same errors against the numerics (to
    two digits) but Chebyshev coefficients of S_m, C_m up to 78 (Case 8) that
    cancel; with 1e-8 at most 2.2; 1e-6 loses accuracy (Case 6 1.9e-6 ->
