@@ -89,14 +89,14 @@ def main(argv):
             f.write("%.6f\t%.3e\t%.4f\t%.4f\n" % (z, amp, z / period_s, z / period_during))
     # the spacing: the least-squares slope of the notch durations on their index
     k = len(zeros)
-    if k > 1:
-        xm, ym = (k - 1) / 2, sum(z for z, _ in zeros) / k
-        spacing = sum((i - xm) * (z - ym) for i, (z, _) in enumerate(zeros)) / sum((i - xm) ** 2 for i in range(k))
-    else:
-        spacing = float("nan")
+    if k < 2:  # the caption's spacing and offsets need two notches: no "nan" in the report
+        sys.exit("design_figure.py: %s from %g to %g s: %d notch%s of the residual vibration; the figure's "
+                 "text needs at least 2 (a wider range or more rows)" % (case, d1, d2, k, "" if k == 1 else "es"))
+    xm, ym = (k - 1) / 2, sum(z for z, _ in zeros) / k
+    spacing = sum((i - xm) * (z - ym) for i, (z, _) in enumerate(zeros)) / sum((i - xm) ** 2 for i in range(k))
     whole_a = sum(o <= WHOLE_TOL for o in off_a)
     whole_d = sum(o <= WHOLE_TOL for o in off_d)
-    keeps = k > 0 and whole_a == k
+    keeps = whole_a == k
     with open(os.path.join(out, "design_macros.tex"), "w") as f:
         f.write("%% design_figure.py: %s from %g to %g s\n" % (case, d1, d2))
         f.write("\\newcommand{\\dsFrom}{%g}\n\\newcommand{\\dsTo}{%g}\n" % (d1, d2))
@@ -107,17 +107,16 @@ def main(argv):
         f.write("\\newcommand{\\dsWholeTol}{%g}\n" % WHOLE_TOL)
         f.write("\\newcommand{\\dsWholeAfter}{%d}\n" % whole_a)
         f.write("\\newcommand{\\dsWholeDuring}{%d}\n" % whole_d)
-        f.write("\\newcommand{\\dsOffAfterMax}{%.2f}\n" % (max(off_a) if off_a else float("nan")))
-        f.write("\\newcommand{\\dsOffDuringMax}{%.2f}\n" % (max(off_d) if off_d else float("nan")))
+        f.write("\\newcommand{\\dsOffAfterMax}{%.2f}\n" % max(off_a))
+        f.write("\\newcommand{\\dsOffDuringMax}{%.2f}\n" % max(off_d))
         f.write("\\newcommand{\\dsKeeps}{%s}\n" % ("keeps" if keeps else "does not keep"))
-        f.write("\\newcommand{\\dsDuringSits}{%s}\n" % ("sit" if k > 0 and whole_d == k else "do not all sit"))
+        f.write("\\newcommand{\\dsDuringSits}{%s}\n" % ("sit" if whole_d == k else "do not all sit"))
         f.write("\\newcommand{\\dsNumericsWorst}{%.2g}\n" % worst)
         f.write("\\newcommand{\\dsNumericsPoints}{%d}\n" % npoints)
         f.write("\\newcommand{\\dsAnswer}{%.6g}\n" % dense["duration_s"])
     print("%d notches %.4f s apart; at whole after-slew periods (%.4f s, within %g): %d, max offset %.2f; "
           "at whole during-slew periods (%.4f s): %d, max offset %.2f; numerics within %.2g of the closed form"
-          % (k, spacing, period_s, WHOLE_TOL, whole_a, max(off_a) if off_a else float("nan"), period_during, whole_d,
-             max(off_d) if off_d else float("nan"), worst))
+          % (k, spacing, period_s, WHOLE_TOL, whole_a, max(off_a), period_during, whole_d, max(off_d), worst))
 
 
 if __name__ == "__main__":
