@@ -603,7 +603,7 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     if (o->linear && o->form == SV_FORM_IMPROVED)
         return usage(o, "--linear evaluates (40), which has no --form; drop one of them");
     if (o->digits && o->format && strcmp(o->format, "json") == 0)
-        return usage(o, "--digits sets the decimals of the printed closed form (--format paper|tex); JSON has every digit");
+        return usage(o, "--digits sets the decimals of the printed closed form (--format paper|tex|cheb); JSON has every digit");
     return 0;
 }
 
