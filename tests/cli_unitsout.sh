@@ -11,7 +11,7 @@ S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
 PY=/usr/bin/python3
-plan 19
+plan 20
 B=cases/boom.ini   # l = 6 m, 700 km, a slew of 120 s
 OM='import math; Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3); l = 6.0'
 # solve --format json: "physical" against the nondimensional keys
@@ -40,7 +40,7 @@ echo "$txt" | grep -q "^In physical units (Omega = .* rad/s.*l = 6 m): the slew 
   || bad "solve text physical" "issue 28 item 2" "$(echo "$txt" | tail -3)"
 # --units nondim: the nondimensional output alone, in every layout
 for f in paper tex; do
-    a=$("$S" solve $B --format $f --digits 9 --units nondim 2>&1); b=$("$S" solve $B --format $f --digits 9 2>&1)
+    a=$("$S" solve $B --format $f --digits 9 --units nondim 2>&1); b=$("$S" solve $B --format $f --digits 9 2>/dev/null)
     n=$(echo "$a" | wc -l)
     [ "$a" = "$(echo "$b" | head -n "$n")" ] && [ "$(echo "$b" | wc -l)" = $((n + 3)) ] \
       && ! echo "$a" | grep -q "physical units" \
@@ -142,6 +142,14 @@ done
   && "$S" solve $B 2>/dev/null | grep -q "^(closed form printed with 10 decimals; solve --digits)$" \
   && ok "boom.ini: 9 decimals drop a term; the physical default prints 10, --units nondim keeps 9" "issue 28 item 3" \
   || bad "false zero rule" "issue 28 item 3" "$("$S" solve $B 2>/dev/null | grep decimals)"
+# an explicit --digits that prints a nonzero number as 0 says so (9 decimals drop the boom's dA_v =
+# 2.2e-10, in psi and u, as above; 10, the physical default, none); --units nondim keeps today's silence
+w9=$("$S" solve $B --digits 9 2>&1 >/dev/null); w10=$("$S" solve $B --digits 10 2>&1 >/dev/null)
+wn=$("$S" solve $B --digits 9 --units nondim 2>&1 >/dev/null)
+[ "$w9" = "slewvop: warning: $B: 2 nonzero numbers of the closed form print as 0 at 9 decimals (--format json has every digit)" ] \
+  && [ -z "$w10" ] && [ -z "$wn" ] \
+  && ok "solve --digits 9: a warning names the 2 numbers printed as 0; --digits 10 and --units nondim none" "issue 28 item 3; brief: no silent wrong number" \
+  || bad "--digits false zero warning" "issue 28 item 3" "9: '$w9' 10: '$w10' nondim: '$wn'"
 # design's scan warning: its step and the vibration period in s too (20 to 80 s in 13 rows: 5 s steps)
 w=$("$S" design $B --tip-max 1e-6 --from 20 --to 80 --points 13 2>&1 >/dev/null | grep "the scan steps")
 echo "$w" | "$PY" -c "$OM"'

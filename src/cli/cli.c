@@ -804,8 +804,9 @@ static int cmd_solve(opts *o)
     int dec = o->digits ? (int)o->digits : json ? 4 : sv_print_decimals(&s);
     sv_out_scale k;
     const int phys = units_out(o, &c, &k) != NULL;
-    if (phys && !o->digits && !json) { /* no false zero (issue 28 item 3, digits.h) */
-        dec = sv_print_decimals_nonzero(&s, dec);
+    if (phys && !json) { /* no false zero (issue 28 item 3, digits.h); --digits N: said if it prints one */
+        if (!o->digits)
+            dec = sv_print_decimals_nonzero(&s, dec);
         int nz = sv_print_false_zeros(&s, dec);
         if (nz)
             fprintf(stderr, "slewvop: warning: %s: %d nonzero number%s of the closed form print%s as 0 at %d decimals "
