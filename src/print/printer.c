@@ -286,8 +286,10 @@ void sv_print_json(sv_buf *b, const sv_solution *s, sv_radians_mode mode)
         sv_buf_puts(b, "\n    ");
         jarr(b, "torus_u_amp", a->ta[1], a->nt);
         jarr(b, "torus_u_phase", a->tg[1], a->nt);
-        b->len -= 2; /* jarr's ", " after the last */
-        b->data[b->len] = '\0';
+        if (!b->oom && b->len >= 2) { /* jarr's ", " after the last (a failed buffer has none to take back) */
+            b->len -= 2;
+            b->data[b->len] = '\0';
+        }
     }
     sv_buf_puts(b, "}\n}\n");
 }
