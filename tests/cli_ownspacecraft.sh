@@ -6,7 +6,7 @@
 S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
-plan 30
+plan 31
 # units in: 700000 m and 120 s read as 700 km and Delta theta = Omega 120 s
 sed 's/^altitude = .*/altitude = 700000 m/; s/^delta_theta = .*/delta_theta = 2 min/' cases/physical.ini > "$T/m.ini"
 sed 's/^altitude = .*/altitude = 700 km/; s/^delta_theta = .*/delta_theta = 120 s/' cases/physical.ini > "$T/km.ini"
@@ -99,6 +99,17 @@ assert abs(p["omega_v_hz"] / (d["omega_v"] * Om / (2 * math.pi)) - 1) < 1e-12 an
 assert abs(p["period_v_s"] * p["omega_v_hz"] - 1) < 1e-12 and abs(p["tip_e_m"] - 6 * d["u_e"]) < 1e-15' \
   && ok "frequencies --format json: omega_v_hz = omega_v* Omega / 2 pi, Omega = sqrt(mu/R^3) by hand" "issue 28 item 2" \
   || bad "frequencies physical" "issue 28 item 2" "json"
+# --to as a time for a [physical] case: 10 min = 600 s = theta 600 Omega, Omega by hand; not for a [spacecraft] case
+"$S" integrate cases/boom.ini --to "10 min" --points 2 2>/dev/null | tail -1 | "$PY" -c '
+import math, sys
+r = sys.stdin.read().split()
+Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3)
+assert abs(float(r[0]) / (600 * Om) - 1) < 1e-12 and float(r[5]) == 600, r' \
+  && [ "$("$S" integrate cases/boom.ini --to 600s --points 2 2>/dev/null | md5sum)" = "$("$S" integrate cases/boom.ini --to "10 min" --points 2 2>/dev/null | md5sum)" ] \
+  && ! "$S" integrate cases/case1.ini --to 600s --points 2 >/dev/null 2>&1 \
+  && ! "$S" integrate cases/boom.ini --to 1e9s --points 2 >/dev/null 2>&1 \
+  && ok "--to 10 min = --to 600s = theta 600 Omega (Omega by hand); refused for a [spacecraft] case and past 1000 pi" "issue 28 item 1" \
+  || bad "--to a time" "issue 28 item 1" "integrate --to 10 min"
 a=$("$S" frequencies cases/boom.ini --units nondim); b=$("$S" frequencies cases/boom.ini)
 [ "$a" = "$(echo "$b" | grep -v '^  physical (Omega')" ] && echo "$b" | grep -q "omega_v\* = 11.05 rad/s = 1.75867 Hz" \
   && ok "frequencies: the physical line (rad/s, Hz); --units nondim drops it, nothing else" "issue 28 item 2" || bad "units nondim" "issue 28" "$b"

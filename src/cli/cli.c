@@ -607,14 +607,39 @@ static int parse_opts(int argc, char **argv, const command *cmd, opts *o)
     return 0;
 }
 
+/* --to as a time for a [physical] case ("600 s", "600s", "10 min", "2 h"):
+   0 and *end = t Omega (theta, rad), or -1 when o->to is not a positive
+   number followed by a duration word (units.h), or the case not physical. */
+static int to_duration(const opts *o, const sv_case *c, double *end)
+{
+    sv_out_scale k;
+    char *rest;
+    errno = 0;
+    double x = strtod(o->to, &rest);
+    if (rest == o->to || errno || !(x > 0) || !isfinite(x))
+        return -1;
+    while (*rest == ' ')
+        rest++;
+    double t;
+    if (!*rest || sv_duration_unit(rest, x, &t) || !sv_physical_scale(c, &k) || !(k.Omega > 0))
+        return -1;
+    *end = t * k.Omega;
+    return *end > 0 && *end <= 1000 * M_PI ? 0 : -1;
+}
+
 /* Resolve --to against the case. */
 static int resolve_end(const opts *o, const sv_case *c, double *end)
 {
     if (strcmp(o->to, "slew") == 0) *end = c->dtheta;
     else if (strcmp(o->to, "twelfth") == 0) *end = M_PI / 6;
     else if (strcmp(o->to, "orbit") == 0) *end = 2 * M_PI;
-    else {
+    else if (to_duration(o, c, end) == 0) {
+        return 0;
+    } else {
         double t;
+        if ((parse_double(o->to, &t) || !(t > 0) || t > 1000 * M_PI) && c->phys.given)
+            return usage(o, "--to: '%s' is not slew, twelfth, orbit, a number of radians in (0, 1000 pi] "
+                            "or a time (s, min or h) of at most 1000 pi / Omega", o->to);
         if (parse_double(o->to, &t) || !(t > 0) || t > 1000 * M_PI)
             return usage(o, "--to: '%s' is not slew, twelfth, orbit or a number of radians in (0, 1000 pi]", o->to);
         *end = t;
