@@ -159,14 +159,14 @@ int sv_terms(const sv_solution *s, int after, int is_u, int dec, sv_term out[SV_
     }
     /* (52)'s forced torus terms t1..t<nt> (the consistent improved form) */
     for (int k = 0; after && k < s->a.nt && n < SV_MAXTERMS; k++) {
-        char md[8];
+        char md[16]; /* room for any int: -Wformat-truncation at -O1 */
         snprintf(md, sizeof md, "t%d", (k + 1) % 100);
         if (sine_term(s, ph, ex, md, dec, &t))
             out[n++] = t;
     }
     /* forced components i = 4..9 (i = 3 is in the constant) */
     for (int i = 4; !after && i <= 9; i++) {
-        char md[8];
+        char md[16]; /* room for any int: -Wformat-truncation at -O1 */
         snprintf(md, sizeof md, "f%d", i);
         if (sine_term(s, ph, ex, md, dec, &t))
             out[n++] = t;
