@@ -2,6 +2,7 @@
 /* slowcheb.c -- the slow form as Chebyshev series (see slowcheb.h). */
 #include "slowcheb.h"
 #include <gsl/gsl_chebyshev.h>
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -32,7 +33,10 @@ int sv_cheb_of_poly(const double *c, int n, double *a)
         return -1;
     poly_arg P = {c, n};
     gsl_function F = {poly_at, &P};
-    gsl_cheb_init(cs, &F, 0.0, 1.0);
+    if (gsl_cheb_init(cs, &F, 0.0, 1.0) != GSL_SUCCESS) {
+        gsl_cheb_free(cs);
+        return -1;
+    }
     const double *co = gsl_cheb_coeffs(cs);
     for (int k = 0; k < n; k++)
         a[k] = k == 0 ? 0.5 * co[0] : co[k];

@@ -33,7 +33,8 @@
 
 /* The Chebyshev coefficients a_0..a_{n-1} of sum_k c[k] s^k on [0, 1]
    (x = 2s - 1), by gsl_cheb_init; n <= SV_SLOW_NC.  Returns 0, or -1 if GSL
-   could not allocate. */
+   could not allocate or gsl_cheb_init failed (the row then prints
+   "unavailable", never a NaN). */
 int sv_cheb_of_poly(const double *c, int n, double *a);
 
 void sv_slow_cheb(sv_buf *b, const sv_solution *s, int dec);
