@@ -85,9 +85,9 @@ got=$("$S" sweep cases/boom.ini --vary altitude=400km:800km:3 --points 20001 -j 
 [ -n "$got" ] && "$PY" -c "import sys; sys.exit(0 if abs($got/$want-1) < 1e-5 else 1)" \
   && ok "sweep --vary altitude: 400 km is compare of the file at 400 km, the slew's 120 s held" "issue 28 item 4" \
   || bad "altitude sweep" "issue 28" "sweep $got compare $want"
-"$S" sweep cases/boom.ini --vary hinge_offset=-1:1:2 -j 1 2>/dev/null | grep -q "^-1	-	-	-	-	physical:hinge_offset$" \
+"$S" sweep cases/boom.ini --vary hinge_offset=-1:1:2 -j 1 2>/dev/null | grep -q "^-1	-	-	-	-	physical:hinge_offset	-	-$" \
   && ok "a point that is not physical: status physical:KEY" "issue 28 item 4" || bad "unphysical point" "issue 28" "no status"
-"$S" sweep cases/boom.ini --vary m1=4kg:6kg:2 --format text -j 1 2>/dev/null | head -1 | grep -q "^m1\[kg\] .*psi_max .*status$" \
+"$S" sweep cases/boom.ini --vary m1=4kg:6kg:2 --format text -j 1 2>/dev/null | head -1 | grep -q "^m1\[kg\] .*psi_max .*status  *psi_max_deg  tip_max_m$" \
   && ok "sweep --format text: aligned columns with units" "issue 28 item 4" || bad "text sweep" "issue 28" "header"
 expect_error "EI of a [spacecraft] case" "sweep: --vary: EI needs a [physical] case" sweep cases/case1.ini --vary EI=1:2:2
 # units out (issue 28 item 2): frequencies of a [physical] case in rad/s and Hz, from Omega = sqrt(mu/R^3) by hand

@@ -11,7 +11,7 @@ S=${1:-build/slewvop}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 . "$(dirname "$0")/lib.sh"
 PY=/usr/bin/python3
-plan 20
+plan 26
 B=cases/boom.ini   # l = 6 m, 700 km, a slew of 120 s
 OM='import math; Om = math.sqrt(3.986004418e14 / (6378137.0 + 700e3) ** 3); l = 6.0'
 # solve --format json: "physical" against the nondimensional keys
@@ -158,3 +158,80 @@ m = re.search(r"steps (\S+) rad of theta \((\S+) s\), over a quarter of the vibr
 st, st_s, p, p_s = map(float, m.groups())
 assert abs(st_s / 5 - 1) < 2e-3 and abs(st_s / (st / Om) - 1) < 2e-3 and abs(p_s / (p / Om) - 1) < 2e-3' \
   && ok "design: the scan's step (5 s) and the vibration period in s too (theta / Omega)" "issue 28 item 2" || bad "design warning s" "issue 28 item 2" "$w"
+# sweep (TSV, JSON, text): psi_max_deg tip_max_m after the existing columns, each its conversion of the
+# row's psi_max (deg) and u_max (l u); --units nondim the rows without them
+"$S" sweep $B --vary EI=3000:9000:3 2>/dev/null > "$T/p.tsv"; "$S" sweep $B --vary EI=3000:9000:3 --units nondim 2>/dev/null > "$T/n.tsv"
+"$PY" -c "$OM"'
+import math, sys
+rows = [x.split("\t") for x in open(sys.argv[1]).read().splitlines()]; nd = open(sys.argv[2]).read().splitlines()
+assert rows[0] == ["# EI[N*m^2] psi_max psi_rel u_max u_rel status psi_max_deg tip_max_m"]
+assert nd[0] == "# EI[N*m^2] psi_max psi_rel u_max u_rel status" and len(nd) == len(rows) == 4
+r = lambda a, b: abs(a / b - 1) < 2e-6   # %.6e of both sides
+for row, n in zip(rows[1:], nd[1:]):
+    assert "\t".join(row[:6]) == n and row[5] == "ok" and len(row) == 8
+    assert r(float(row[6]), math.degrees(float(row[1]))) and r(float(row[7]), l * float(row[3]))' "$T/p.tsv" "$T/n.tsv" \
+  && ok "sweep tsv: psi_max_deg = psi_max 180/pi, tip_max_m = 6 m u_max after status; nondim the six columns" "issue 28 item 2" \
+  || bad "sweep tsv physical" "issue 28 item 2" "$(head -2 "$T/p.tsv")"
+"$S" sweep $B --vary EI=3000:9000:3 --format json 2>/dev/null > "$T/p.json"; "$S" sweep $B --vary EI=3000:9000:3 --format json --units nondim 2>/dev/null > "$T/n.json"
+"$S" sweep $B --vary beam_length=6:8:2 2>/dev/null > "$T/l.tsv"
+"$PY" -c "$OM"'
+import json, math, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2])); r = lambda x, y: abs(x / y - 1) < 2e-6
+assert len(a["rows"]) == 3
+for p, n in zip(a["rows"], b["rows"]):
+    assert list(p)[-2:] == ["psi_max_deg", "tip_max_m"] and "psi_max_deg" not in n
+    assert r(p["psi_max_deg"], math.degrees(p["psi_max"])) and r(p["tip_max_m"], l * p["u_max"])
+    del p["psi_max_deg"], p["tip_max_m"]; assert p == n
+assert {k: v for k, v in a.items() if k != "rows"} == {k: v for k, v in b.items() if k != "rows"}
+# a varied beam length: the tip is the row'"'"'s own l u (6 m, then 8 m)
+rows = [x.split("\t") for x in open(sys.argv[3]).read().splitlines()[1:]]
+assert [float(x[0]) for x in rows] == [6.0, 8.0]
+for x in rows:
+    assert x[5] == "ok" and r(float(x[7]), float(x[0]) * float(x[3])) and r(float(x[6]), math.degrees(float(x[1])))' \
+  "$T/p.json" "$T/n.json" "$T/l.tsv" \
+  && ok "sweep json: psi_max_deg, tip_max_m keys (deg, l u); nondim the same rows without them; --vary beam_length: tip = the row's l u" "issue 28 item 2" \
+  || bad "sweep json physical" "issue 28 item 2" "$(head -c 300 "$T/p.json")"
+txt=$("$S" sweep $B --vary EI=3000:9000:3 --format text 2>/dev/null); nd=$("$S" sweep $B --vary EI=3000:9000:3 --format text --units nondim 2>/dev/null)
+echo "$txt" | head -1 | grep -q " status  *psi_max_deg  tip_max_m$" \
+  && [ "$(echo "$txt" | sed -E 's/ +[^ ]+ +[^ ]+$//')" = "$(echo "$nd" | sed -E 's/ +$//')" ] \
+  && echo "$txt" | "$PY" -c "$OM"'
+import math, sys
+for x in sys.stdin.read().splitlines()[1:]:
+    f = x.split(); assert abs(float(f[6]) / math.degrees(float(f[1])) - 1) < 2e-4 and abs(float(f[7]) / (l * float(f[3])) - 1) < 2e-4' \
+  && ok "sweep text: psi_max_deg tip_max_m columns after status (deg, l u); nondim the columns before them" "issue 28 item 2" \
+  || bad "sweep text physical" "issue 28 item 2" "$(echo "$txt" | head -2)"
+# budget: the hand-over rows in deg, deg/s, m, m/s and the after-slew errors in deg and m
+"$S" budget $B --format json 2>/dev/null > "$T/p.json"; "$S" budget $B --format json --units nondim 2>/dev/null > "$T/n.json"
+"$PY" -c "$OM"'
+import json, math, sys
+a = json.load(open(sys.argv[1])); b = json.load(open(sys.argv[2])); r = lambda x, y: abs(x / y - 1) < 2e-6
+p = a.pop("physical"); assert a == b and list(b)[-1] == "gyro"
+for v in ("paper", "linear", "fg", "alpha29", "full"):
+    q, h = p["handover"][v], a["handover"][v]
+    assert r(q["psi_deg"], math.degrees(h["psi"])) and r(q["dpsi_deg_s"], math.degrees(h["dpsi"]) * Om)
+    assert r(q["tip_m"], l * h["u"]) and r(q["dtip_m_s"], l * h["du"] * Om)
+for v in ("closed", "exact", "improved", "improved_exact", "linear"):
+    assert r(p["after"][v]["psi_deg"], math.degrees(a["after"][v]["psi"])) and r(p["after"][v]["tip_m"], l * a["after"][v]["u"])' \
+  "$T/p.json" "$T/n.json" \
+  && ok "budget json: physical handover {psi_deg, dpsi_deg_s, tip_m, dtip_m_s}, after {psi_deg, tip_m}; nondim without it" "issue 28 item 2" \
+  || bad "budget json physical" "issue 28 item 2" "a conversion"
+txt=$("$S" budget $B 2>/dev/null); nd=$("$S" budget $B --units nondim 2>/dev/null); n=$(echo "$nd" | wc -l)
+[ "$(echo "$txt" | head -n "$n")" = "$nd" ] && [ "$(echo "$txt" | wc -l)" = $((n + 15)) ] \
+  && echo "$txt" | sed -n "$((n + 1))p" | grep -qx "in physical units (tip deflection l u, l = 6 m):" \
+  && echo "$txt" | tail -n 15 | "$PY" -c "$OM"'
+import math, sys
+t = sys.stdin.read().splitlines(); nd = open(sys.argv[1]).read().splitlines()
+h = {x.split()[0]: list(map(float, x.split()[1:])) for x in nd[3:8]}; hp = {x.split()[0]: list(map(float, x.split()[1:])) for x in t[3:8]}
+f = [math.degrees, lambda x: math.degrees(x) * Om, lambda x: l * x, lambda x: l * x * Om]
+for k in h:
+    assert all(abs(hp[k][i] / f[i](h[k][i]) - 1) < 2e-3 for i in range(4))   # %.3e of both sides
+a = {x.split()[0]: list(map(float, x.split()[1:])) for x in nd[11:16]}; ap = {x.split()[0]: list(map(float, x.split()[1:])) for x in t[10:15]}
+assert len(a) == len(ap) == 5 and all(abs(ap[k][0] / math.degrees(a[k][0]) - 1) < 2e-3 and abs(ap[k][1] / (l * a[k][1]) - 1) < 2e-3 for k in a)' \
+  <(echo "$nd") \
+  && ok "budget text: the block in physical units after the rest (deg, deg/s, m, m/s); nondim the lines before it" "issue 28 item 2" \
+  || bad "budget text physical" "issue 28 item 2" "$(echo "$txt" | tail -n 15 | head -3)"
+# a [spacecraft] case: sweep and budget the same with and without --units nondim, no physical value
+a=$("$S" sweep cases/case1.ini --vary r_v=60:120:2 --format json 2>&1; "$S" budget cases/case1.ini --format json 2>&1)
+b=$("$S" sweep cases/case1.ini --vary r_v=60:120:2 --format json --units nondim 2>&1; "$S" budget cases/case1.ini --format json --units nondim 2>&1)
+[ -n "$a" ] && [ "$a" = "$b" ] && ! echo "$a" | grep -q -e "_deg" -e "physical" \
+  && ok "[spacecraft] case1: sweep and budget the same with and without --units nondim" "issue 28 item 2" || bad "case1 sweep budget" "issue 28 item 2" "differs"

@@ -1120,7 +1120,8 @@ static int cmd_budget(opts *o)
                 SV_POINTS_PER_PERIOD, SV_COMPARE_MAX_POINTS);
     sv_buf b;
     sv_buf_init(&b);
-    sv_budget_print(&b, o->pos[0], strcmp(o->format, "json") == 0, o->model, cf_model(o), &r);
+    sv_out_scale k;
+    sv_budget_print(&b, o->pos[0], strcmp(o->format, "json") == 0, o->model, cf_model(o), &r, units_out(o, &c, &k));
     return finish(o, &b);
 }
 
@@ -1182,7 +1183,7 @@ static int cmd_sweep(opts *o)
     sv_sweep_opts so = {.capped = &capped, .end = end, .mode = o->rad, .form = o->form, .model = o->model,
                         .closed_model = cf_model(o), .points = o->points,
                         .jobs = (int)(jobs > 0 ? jobs : 1), .progress = isatty(STDERR_FILENO), .random = o->random,
-                        .seed = o->seed_given ? o->seed : 1, .format = sf};
+                        .seed = o->seed_given ? o->seed : 1, .format = sf, .units_out = c.phys.given && !o->nondim};
     if (sv_sweep(&c, v, o->nvary, &so, &b, &coarse, &e)) {
         sv_buf_free(&b);
         return usage(o, "%s", e.msg);
@@ -1355,11 +1356,11 @@ static const command commands[] = {
      "tsv json", 0, 0},
     {"compare", cmd_compare, 1, "--radians --to --points --tol --stepper --format -o --start --model --closed-model --form --handover --constants --tolerance --units",
      "text json tsv", 0, 1},
-    {"budget", cmd_budget, 1, "--radians --to --tol --stepper --format -o --model --closed-model",
+    {"budget", cmd_budget, 1, "--radians --to --tol --stepper --format -o --model --closed-model --units",
      "text json", 0, 0},
     {"trace", cmd_trace, 1, "--radians --format --explain --ascii --exercise --question -o --start --model --form --constants",
      "text tex", 0, 0},
-    {"sweep", cmd_sweep, 1, "--radians --vary --random --seed --points -j -o --form --constants --model --closed-model --format --to",
+    {"sweep", cmd_sweep, 1, "--radians --vary --random --seed --points -j -o --form --constants --model --closed-model --format --to --units",
      "tsv json text", 0, 0},
     {"frequencies", cmd_frequencies, 1, "--radians --model --modes --format -o --units",
      "text json", SV_MODES_MAX, 0},

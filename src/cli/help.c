@@ -271,6 +271,7 @@ static const char help_compare[] =
 static const char help_budget[] =
     "usage: slewvop budget CASE.ini [--radians paper|exact] [--to END] [--tol T]\n"
     "         [--stepper S] [--format text|json] [--model M] [--closed-model M] [-o FILE]\n"
+    "         [--units physical|nondim]\n"
     "\n"
     "The error budget of the closed form (issue 12): the state error at theta =\n"
     "Delta theta (closed form minus numerics: psi, dpsi, u, du) of (51) as the\n"
@@ -290,7 +291,13 @@ static const char help_budget[] =
     "  --model paper|derived|consistent  the numerics' equations and the closed\n"
     "        forms' (default paper); other than paper, named in the first line\n"
     "        (JSON: model, closed_model)\n"
-    "  --closed-model M  the closed forms of another model (see compare --help)\n";
+    "  --closed-model M  the closed forms of another model (see compare --help)\n"
+    "  --units physical|nondim\n"
+    "        a [physical] case also gives, in a block 'in physical units' after\n"
+    "        the rest, the hand-over rows in deg, deg/s, m, m/s (tip deflection\n"
+    "        l u) and the after-slew max errors in deg and m (JSON \"physical\":\n"
+    "        handover {paper {psi_deg, dpsi_deg_s, tip_m, dtip_m_s}, ...}, after\n"
+    "        {closed {psi_deg, tip_m}, ...}); default physical; nondim: as before\n";
 
 static const char help_trace[] =
     "usage: slewvop trace CASE.ini [--radians paper|exact] [--format text|tex]\n"
@@ -320,7 +327,7 @@ static const char help_trace[] =
 static const char help_sweep[] =
     "usage: slewvop sweep CASE.ini --vary KEY=FROM:TO:N [--vary KEY2=FROM:TO:N]\n"
     "         [--radians paper|exact] [--points N] [--to END] [-j N] [--format tsv|json|text]\n"
-    "         [-o FILE]\n"
+    "         [--units physical|nondim] [-o FILE]\n"
     "       slewvop sweep CASE.ini --random N [--seed S] [--to END] [-j N] [-o FILE]\n"
     "\n"
     "Solves and integrates the case at every point of a grid over one or two\n"
@@ -374,7 +381,11 @@ static const char help_sweep[] =
     "  --closed-model M  the closed form of another model (see compare --help):\n"
     "        '# model: NAME, closed form M'\n"
     "  A reading other than the default is named in the first lines:\n"
-    "        '# model: NAME', '# form: improved', '# constants: authors'\n";
+    "        '# model: NAME', '# form: improved', '# constants: authors'\n"
+    "  --units physical|nondim  a [physical] case's grid also gives the columns\n"
+    "        psi_max_deg tip_max_m after status (JSON keys of each row; the max\n"
+    "        errors of psi in deg and of the tip deflection l u in m, l the\n"
+    "        point's beam length); default physical; nondim: as before\n";
 
 static const char help_truncation[] =
     "usage: slewvop truncation CASE.ini [--modes N] [--model full|consistent] [--to END] [--points N]\n"

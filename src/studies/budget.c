@@ -91,8 +91,59 @@ out:
     return rc;
 }
 
+/* units out of the hand-over state (psi, dpsi, u, du) and of the after-slew
+   (psi, u) errors (budget.h) */
+static const sv_out_unit HU[4] = {SV_OUT_DEG, SV_OUT_DEG_S, SV_OUT_M, SV_OUT_M_S};
+static const char *const HPK[4] = {"psi", "dpsi", "tip", "dtip"};
+
+static void physical_json(sv_buf *b, const sv_out_scale *k, const sv_budget_result *r)
+{
+    char key[32];
+    sv_buf_puts(b, ", \"physical\": {\"handover\": {");
+    for (int v = 0; v < SV_BUD_N; v++) {
+        sv_buf_puts(b, v ? ", " : "");
+        sv_json_key(b, NAMES[v]);
+        for (int q = 0; q < 4; q++) {
+            sv_buf_puts(b, q ? ", " : "{");
+            snprintf(key, sizeof key, "%s%s", HPK[q], sv_out_suffix(HU[q]));
+            sv_json_ke(b, key, sv_out(k, HU[q], r->handover[v][q]));
+        }
+        sv_buf_puts(b, "}");
+    }
+    sv_buf_puts(b, "}, \"after\": {");
+    for (int v = 0; v < 5; v++) {
+        sv_buf_puts(b, v ? ", " : "");
+        sv_json_key(b, AFTER[v]);
+        snprintf(key, sizeof key, "psi%s", sv_out_suffix(SV_OUT_DEG));
+        sv_buf_puts(b, "{");
+        sv_json_ke(b, key, sv_out(k, SV_OUT_DEG, r->after_psi[v]));
+        sv_buf_puts(b, ", ");
+        snprintf(key, sizeof key, "tip%s", sv_out_suffix(SV_OUT_M));
+        sv_json_ke(b, key, sv_out(k, SV_OUT_M, r->after_u[v]));
+        sv_buf_puts(b, "}");
+    }
+    sv_buf_puts(b, "}}");
+}
+
+static void physical_text(sv_buf *b, const sv_out_scale *k, const sv_budget_result *r)
+{
+    sv_buf_printf(b, "in physical units (tip deflection l u, l = %.6g m):\n", k->l);
+    sv_buf_printf(b, "hand-over at Delta theta (closed form - numerics)\n%-9s %11s %11s %11s %11s\n", "", "psi deg",
+                  "dpsi deg/s", "tip m", "dtip m/s");
+    for (int v = 0; v < SV_BUD_N; v++) {
+        sv_buf_printf(b, "%-9s", NAMES[v]);
+        for (int q = 0; q < 4; q++)
+            sv_buf_printf(b, " %11.3e", sv_out(k, HU[q], r->handover[v][q]));
+        sv_buf_puts(b, "\n");
+    }
+    sv_buf_printf(b, "after the slew, max error\n%-15s %11s %11s\n", "", "psi deg", "tip m");
+    for (int v = 0; v < 5; v++)
+        sv_buf_printf(b, "%-15s %11.3e %11.3e\n", AFTER[v], sv_out(k, SV_OUT_DEG, r->after_psi[v]),
+                      sv_out(k, SV_OUT_M, r->after_u[v]));
+}
+
 void sv_budget_print(sv_buf *b, const char *casefile, int json, sv_eom_kind model, sv_eom_kind cf,
-                     const sv_budget_result *r)
+                     const sv_budget_result *r, const sv_out_scale *k)
 {
     const int named = model != SV_EOM_PAPER || cf != SV_EOM_PAPER; /* the default output as it was */
     if (json) {
@@ -146,6 +197,8 @@ void sv_budget_print(sv_buf *b, const char *casefile, int json, sv_eom_kind mode
             sv_buf_puts(b, ", ");
             sv_json_kstr(b, "improved_fallback", r->improved_fallback);
         }
+        if (k)
+            physical_json(b, k, r);
         sv_buf_puts(b, "}\n");
         return;
     }
@@ -170,4 +223,6 @@ void sv_budget_print(sv_buf *b, const char *casefile, int json, sv_eom_kind mode
     if (r->improved_fallback[0])
         sv_buf_printf(b, "improved: fell back to the paper form (%s): its rows are the paper form's\n",
                       r->improved_fallback);
+    if (k)
+        physical_text(b, k, r);
 }

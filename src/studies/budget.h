@@ -27,6 +27,7 @@
 #include "closed/butenin.h"
 #include "numerics/integrator.h"
 #include "base/output.h"
+#include "model/units.h"
 
 enum { SV_BUD_PAPER, SV_BUD_LINEAR, SV_BUD_FG, SV_BUD_ALPHA29, SV_BUD_FULL, SV_BUD_N };
 
@@ -48,8 +49,14 @@ int sv_budget(const sv_case *c, const sv_integ_opts *o, sv_eom_kind cf, double e
 
 /* text or JSON (keys as the struct, handover as {paper, linear, fg, alpha29, full}); a
    model other than paper named in the first line (text) or "model",
-   "closed_model" (JSON), as compare does */
+   "closed_model" (JSON), as compare does.  k (units out, issue 28 item 2:
+   a [physical] case without --units nondim; else NULL, the output as it
+   was): the hand-over rows in deg, deg/s, m, m/s (tip deflection l u) and
+   the after-slew max errors in deg and m, by the one table of units.h --
+   text: a block "in physical units" after the rest; JSON: the object's last
+   key "physical" {handover {paper {psi_deg, dpsi_deg_s, tip_m, dtip_m_s},
+   ...}, after {closed {psi_deg, tip_m}, ...}} */
 void sv_budget_print(sv_buf *b, const char *casefile, int json, sv_eom_kind model, sv_eom_kind cf,
-                     const sv_budget_result *r);
+                     const sv_budget_result *r, const sv_out_scale *k);
 
 #endif

@@ -118,6 +118,7 @@ int sv_case_set(sv_case *c, const char *key, double x, int is_deg, sv_radians_mo
 
 typedef struct {
     double psi_max, psi_rel, u_max, u_rel;
+    double psi_max_deg, tip_max_m; /* units out (sweep.h) */
     int coarse; /* the given --points is below sv_compare_points */
     int capped; /* the self-chosen count was cut to SV_COMPARE_MAX_POINTS */
     int fallback;    /* --form improved: the slow form not built, the paper form's numbers (improved.h) */
@@ -136,6 +137,7 @@ typedef struct {
     int nv;
     long points; /* --points, or 0: sv_compare_points with SV_SWEEP_POINTS at least */
     long random; /* --random N: N random spacecraft instead of the grid */
+    int units_out; /* the grid's rows in physical units too (sweep.h) */
     double end;  /* --to (0: the default span) */
     unsigned long seed;
     long total, next, done;
@@ -305,7 +307,13 @@ static void one_point(const sweep_ctx *x, long idx, point_result *r)
         r->psi_rel = cmp.psi.relative;
         r->u_max = cmp.u.max;
         r->u_rel = cmp.u.relative;
-        if (!gsl_finite(r->psi_max) || !gsl_finite(r->u_max) || !gsl_finite(r->psi_rel) || !gsl_finite(r->u_rel))
+        sv_out_scale k;
+        if (x->units_out && sv_physical_scale(&c, &k)) { /* the point's own Omega and l (units.h) */
+            r->psi_max_deg = sv_out(&k, SV_OUT_DEG, r->psi_max);
+            r->tip_max_m = sv_out(&k, SV_OUT_M, r->u_max);
+        }
+        if (!gsl_finite(r->psi_max) || !gsl_finite(r->u_max) || !gsl_finite(r->psi_rel) || !gsl_finite(r->u_rel) ||
+            !gsl_finite(r->psi_max_deg) || !gsl_finite(r->tip_max_m))
             strcpy(r->status, "non-finite");
         else if (x->random)
             judge(s, x->model, end, &cmp, r);
@@ -417,6 +425,7 @@ static void grid_rows(const sweep_ctx *x, const sv_case *base, const sv_sweep_op
 {
     const sv_sweep_format f = o->format;
     static const char *res_names[4] = {"psi_max", "psi_rel", "u_max", "u_rel"};
+    static const char *phys_names[2] = {"psi_max_deg", "tip_max_m"}; /* units out (sweep.h) */
     char col[2][64];
     for (int k = 0; k < x->nv; k++)
         column_name(&x->v[k], base->phys.given, col[k], sizeof col[k]);
@@ -439,12 +448,15 @@ static void grid_rows(const sweep_ctx *x, const sv_case *base, const sv_sweep_op
     } else if (f == SV_SWEEP_TEXT) {
         for (int k = 0; k < x->nv; k++)
             sv_buf_printf(out, "%-16s ", col[k]);
-        sv_buf_puts(out, "psi_max      psi_rel      u_max        u_rel        status\n");
+        sv_buf_puts(out, x->units_out ? "psi_max      psi_rel      u_max        u_rel        status           "
+                                        "psi_max_deg  tip_max_m\n"
+                                      : "psi_max      psi_rel      u_max        u_rel        status\n");
     } else {
         sv_buf_puts(out, "#");
         for (int k = 0; k < x->nv; k++)
             sv_buf_printf(out, " %s", col[k]);
-        sv_buf_puts(out, " psi_max psi_rel u_max u_rel status\n");
+        sv_buf_puts(out, x->units_out ? " psi_max psi_rel u_max u_rel status psi_max_deg tip_max_m\n"
+                                      : " psi_max psi_rel u_max u_rel status\n");
     }
     for (long idx = 0; idx < x->total; idx++) {
         long rest = idx, ii[2] = {0, 0};
@@ -457,6 +469,7 @@ static void grid_rows(const sweep_ctx *x, const sv_case *base, const sv_sweep_op
         /* --form improved fell back: the paper form's numbers (issue 26.5) */
         const char *status = ok && r->fallback ? "paper-form" : r->status;
         double val[4] = {r->psi_max, r->psi_rel, r->u_max, r->u_rel};
+        double pval[2] = {r->psi_max_deg, r->tip_max_m};
         if (f == SV_SWEEP_JSON) {
             sv_buf_puts(out, "  {");
             for (int k = 0; k < x->nv; k++) {
@@ -472,6 +485,15 @@ static void grid_rows(const sweep_ctx *x, const sv_case *base, const sv_sweep_op
                 sv_buf_puts(out, ", ");
             }
             sv_json_kstr(out, "status", status);
+            if (x->units_out)
+                for (int q = 0; q < 2; q++) {
+                    sv_buf_puts(out, ", ");
+                    sv_json_key(out, phys_names[q]);
+                    if (ok)
+                        sv_json_num(out, pval[q], "%.6e", pval[q]);
+                    else
+                        sv_buf_puts(out, "null");
+                }
             sv_buf_puts(out, idx + 1 < x->total ? "},\n" : "}\n");
             continue;
         }
@@ -484,11 +506,19 @@ static void grid_rows(const sweep_ctx *x, const sv_case *base, const sv_sweep_op
                 else
                     sv_buf_printf(out, "%-12s ", "-");
             }
-            sv_buf_printf(out, "%s\n", status);
-        } else if (ok)
-            sv_buf_printf(out, "%.6e\t%.6e\t%.6e\t%.6e\t%s\n", r->psi_max, r->psi_rel, r->u_max, r->u_rel, status);
-        else
-            sv_buf_printf(out, "-\t-\t-\t-\t%s\n", r->status);
+            if (!x->units_out)
+                sv_buf_printf(out, "%s\n", status);
+            else if (ok)
+                sv_buf_printf(out, "%-16s %-12.4e %.4e\n", status, pval[0], pval[1]);
+            else
+                sv_buf_printf(out, "%-16s %-12s -\n", status, "-");
+        } else if (ok) {
+            sv_buf_printf(out, "%.6e\t%.6e\t%.6e\t%.6e\t%s", r->psi_max, r->psi_rel, r->u_max, r->u_rel, status);
+            if (x->units_out)
+                sv_buf_printf(out, "\t%.6e\t%.6e", pval[0], pval[1]);
+            sv_buf_puts(out, "\n");
+        } else
+            sv_buf_printf(out, x->units_out ? "-\t-\t-\t-\t%s\t-\t-\n" : "-\t-\t-\t-\t%s\n", r->status);
     }
     if (f == SV_SWEEP_JSON)
         sv_buf_puts(out, " ]}\n");
@@ -552,7 +582,8 @@ int sv_sweep(const sv_case *base, const sv_vary *v, int nv, const sv_sweep_opts 
                                g, v[k].angle ? (v[k].is_deg ? " deg" : " rad") : "", why);
         }
     }
-    sweep_ctx x = {base, o->mode, o->form, o->model, o->closed_model, v, nv, o->points, o->random, o->end, o->seed, total, 0, 0, NULL,
+    sweep_ctx x = {base, o->mode, o->form, o->model, o->closed_model, v, nv, o->points, o->random,
+                   o->units_out && !o->random && base->phys.given, o->end, o->seed, total, 0, 0, NULL,
                    o->progress, PTHREAD_MUTEX_INITIALIZER};
     x.res = calloc((size_t)total, sizeof *x.res);
     if (!x.res)

@@ -65,6 +65,12 @@ typedef struct {
                            default, pi/6 for the grid, delta_theta + pi/6 for --random */
     long *capped;       /* out, may be NULL: the points whose self-chosen count was cut to
                            SV_COMPARE_MAX_POINTS (compare.h) */
+    int units_out;      /* units out (issue 28 item 2): a [physical] case without --units
+                           nondim; the grid's rows then end with psi_max_deg tip_max_m, the
+                           max errors of psi in deg and of the tip deflection l u in m (the
+                           point's own l: units.h, sv_physical_scale) -- TSV columns after
+                           status, JSON keys after "status", text columns; '-' or null where
+                           the point has no errors.  0: the output as it was */
 } sv_sweep_opts;
 
 /* The grid of v (nv = 1, 2), or with o->random the measured warning rule:
