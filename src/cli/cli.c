@@ -1015,7 +1015,7 @@ static int compare_one(opts *o, const sv_case *c, sv_buf *b, sv_buf *held)
     sv_results_compare(b, f, o->pos[0], c->title[0] ? c->title : o->pos[0], end, o->points, &cmp, c->consts.set, k);
     if (k) /* units out before the verdict, which stays the last line */
         sv_physout_compare(b, f, k, end, &cmp, at);
-    if (c->phys.given || o->tolerance > 0 || f != SV_CMP_TSV) { /* the verdict line (verdict.h) */
+    if (c->phys.given || o->tolerance > 0 || f == SV_CMP_TEXT) { /* the verdict line (verdict.h) */
         sv_solve_opts so = so_of(o);
         add_verdict(o, c, &so, &io, end, &cmp, f, b, at, held);
     }
