@@ -20,43 +20,18 @@ closed form judged.  A bad case is one whose measured error exceeds TOL.  Prints
 case (index, estimate, measured, flagged, bad) and the summary line
   # catch K/B = R [lo, hi]; false flags F/G = R [lo, hi]; agree A/N
 with 95 % Clopper-Pearson intervals (exact binomial, bisection on the
-binomial sums).  Standard library only."""
+binomial sums: warnings_table.clopper_pearson).  Standard library only."""
 import json
-import math
 import os
 import re
 import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from warnings_table import clopper_pearson  # noqa: E402 (the one exact interval of scripts/)
+
 SPAN = "twelfth"  # the default --to of analytic and compare (pi/6)
-
-
-def binom_cdf(k, n, p):
-    """P(X <= k), X ~ Binomial(n, p)"""
-    if k < 0:
-        return 0.0
-    if k >= n:
-        return 1.0
-    return sum(math.comb(n, i) * p ** i * (1 - p) ** (n - i) for i in range(k + 1))
-
-
-def bisect(f, lo=0.0, hi=1.0):
-    for _ in range(80):
-        mid = (lo + hi) / 2
-        if f(mid):
-            hi = mid
-        else:
-            lo = mid
-    return (lo + hi) / 2
-
-
-def clopper_pearson(k, n, level=0.95):
-    """the exact two-sided interval of a binomial proportion k/n"""
-    a = (1 - level) / 2
-    lo = 0.0 if k == 0 else bisect(lambda p: 1 - binom_cdf(k - 1, n, p) >= a)
-    hi = 1.0 if k == n else bisect(lambda p: binom_cdf(k, n, p) <= a)
-    return lo, hi
 
 
 def run(args, check=True):

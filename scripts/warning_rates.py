@@ -9,34 +9,12 @@ Reads the rows (bad, warnings, status columns) of each table, pools them and pri
                                "torus" is not one, as in the table's summary)
   false flags: K/N = P % [lo, hi]   (good closed forms with at least one warning)
 The interval: the p with P(X >= k | n, p) = 2.5 % and P(X <= k | n, p) = 2.5 %, found by
-bisection on the binomial sums (exact integers, math.comb).  Standard library only."""
-import math
+bisection on the binomial sums (warnings_table.clopper_pearson).  Standard library only."""
+import os
 import sys
 
-
-def tail_ge(k, n, p):   # P(X >= k)
-    return sum(math.comb(n, i) * p ** i * (1 - p) ** (n - i) for i in range(k, n + 1))
-
-
-def tail_le(k, n, p):   # P(X <= k)
-    return sum(math.comb(n, i) * p ** i * (1 - p) ** (n - i) for i in range(0, k + 1))
-
-
-def solve(f, target, increasing):
-    lo, hi = 0.0, 1.0
-    for _ in range(80):
-        mid = 0.5 * (lo + hi)
-        if (f(mid) < target) == increasing:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
-def clopper_pearson(k, n, alpha=0.05):
-    lo = 0.0 if k == 0 else solve(lambda p: tail_ge(k, n, p), alpha / 2, True)
-    hi = 1.0 if k == n else solve(lambda p: tail_le(k, n, p), alpha / 2, False)
-    return lo, hi
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from warnings_table import clopper_pearson  # noqa: E402 (the one exact interval of scripts/)
 
 
 def main(paths):
