@@ -15,21 +15,27 @@ plan 9
 PY=$(command -v python3 || echo /usr/bin/python3)
 N=200
 "$S" sweep cases/case1.ini --random $N --seed 7 -j 2 > "$T/r.tsv" 2>/dev/null
-sum=$(tail -1 "$T/r.tsv")
-"$PY" - "$T/r.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7: $sum" "issues 9, 16: catch >= 99 %, false flags <= 25 %" || bad "measured warning rule" "issue 9" "$sum"
+# the rule's rates from a sweep --random table against its bounds, one check for each sample below:
+# rates.py TABLE MIN_GOOD FALSE_MAX [HEADER ...] (HEADER: lines among the table's first three)
+cat > "$T/rates.py" <<'PYEOF'
 import re, sys
-rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if not l.startswith("#")]
+path, min_good, false_max, heads = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), sys.argv[4:]
+lines = open(path).read().splitlines()
+assert all(h in lines[:3] for h in heads), lines[:3]
+rows = [l.split("\t") for l in lines if not l.startswith("#")]
 ok = [r for r in rows if r[-1] == "ok"]
 bad = [r for r in ok if r[-3] == "1"]; good = [r for r in ok if r[-3] == "0"]
 # warned: a code other than the notice "torus" (issue 26.6; as the summary counts)
 w = lambda r: any(c not in ("-", "torus") for c in r[-2].split(","))
 caught = sum(w(r) for r in bad); flagged = sum(w(r) for r in good)
-m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good, (\d+) of them warned", [l for l in open(sys.argv[1]).read().splitlines() if l.startswith("# summary: ")][0])
+m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good, (\d+) of them warned", [l for l in lines if l.startswith("# summary: ")][0])
 assert m and int(m.group(1)) == len(bad) and int(m.group(2)) == caught and int(m.group(4)) == len(good) and int(m.group(5)) == flagged, "summary != rows"
-assert len(bad) >= 50 and len(good) >= 30, (len(bad), len(good))
+assert len(bad) >= 50 and len(good) >= min_good, (len(bad), len(good))
 assert caught >= 0.99 * len(bad), (caught, len(bad))
-assert flagged <= 0.25 * len(good), (flagged, len(good))
+assert flagged <= false_max * len(good), (flagged, len(good))
 PYEOF
+sum=$(tail -1 "$T/r.tsv")
+"$PY" "$T/rates.py" "$T/r.tsv" 30 0.25 && ok "sweep --random 200 --seed 7: $sum" "issues 9, 16: catch >= 99 %, false flags <= 25 %" || bad "measured warning rule" "issue 9" "$sum"
 # the tool's verdicts, row by row, against compare and solve run on a case file
 # written from the row (angles in rad, 17 digits)
 cat > "$T/pick.py" <<'PYEOF'
@@ -73,22 +79,7 @@ grep -v '^#' "$T/r.tsv" | cut -f18 | tr ',' '\n' | grep -qx large-term && bad "n
 # has seed 1 and N = 400; measured seeds 1-4 with N = 400: validity.h)
 "$S" sweep cases/case1.ini --random $N --seed 7 --model derived --form improved -j 2 > "$T/i.tsv" 2>/dev/null
 sum=$(grep "^# summary: " "$T/i.tsv")
-"$PY" - "$T/i.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7 --model derived --form improved: $sum" "issue 18.5: catch >= 99 %, false flags <= 15 % (measured at 129bfb5: seeds 1-6 at N = 400 4.8-11.4 %, seed 7 at N = 200 5.95 %)" || bad "the slow form's warning rule" "issue 18.5" "$sum"
-import re, sys
-lines = open(sys.argv[1]).read().splitlines()
-assert "# form: improved" in lines[:3], lines[:3]
-rows = [l.split("\t") for l in lines if not l.startswith("#")]
-ok = [r for r in rows if r[-1] == "ok"]
-bad = [r for r in ok if r[-3] == "1"]; good = [r for r in ok if r[-3] == "0"]
-# warned: a code other than the notice "torus" (issue 26.6; as the summary counts)
-w = lambda r: any(c not in ("-", "torus") for c in r[-2].split(","))
-caught = sum(w(r) for r in bad); flagged = sum(w(r) for r in good)
-m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good, (\d+) of them warned", [l for l in lines if l.startswith("# summary: ")][0])
-assert m and int(m.group(1)) == len(bad) and int(m.group(2)) == caught and int(m.group(4)) == len(good) and int(m.group(5)) == flagged, "summary != rows"
-assert len(bad) >= 50 and len(good) >= 50, (len(bad), len(good))
-assert caught >= 0.99 * len(bad), (caught, len(bad))
-assert flagged <= 0.15 * len(good), (flagged, len(good))
-PYEOF
+"$PY" "$T/rates.py" "$T/i.tsv" 50 0.15 "# form: improved" && ok "sweep --random 200 --seed 7 --model derived --form improved: $sum" "issue 18.5: catch >= 99 %, false flags <= 15 % (measured at 129bfb5: seeds 1-6 at N = 400 4.8-11.4 %, seed 7 at N = 200 5.95 %)" || bad "the slow form's warning rule" "issue 18.5" "$sum"
 # the slow form's verdicts, row by row (2 bad and warned, 1 good and not),
 # against compare and solve run separately with --model derived --form improved
 "$PY" "$T/pick.py" "$T/i.tsv" "$T" i > "$T/irows.txt"
@@ -108,18 +99,4 @@ done < "$T/irows.txt"
 # Clopper-Pearson 95 %; seed 7, N = 200: 109/109, 7/90 = 7.8 %)
 "$S" sweep cases/case1.ini --random $N --seed 7 --model consistent --form improved --to orbit -j 2 > "$T/co.tsv" 2>/dev/null
 sum=$(grep "^# summary: " "$T/co.tsv")
-"$PY" - "$T/co.tsv" <<'PYEOF' && ok "sweep --random 200 --seed 7 --model consistent --form improved --to orbit: $sum" "issue 27 item 5: catch >= 99 %, false flags <= 25 %" || bad "the consistent form's warnings over one orbit" "issue 27 item 5" "$sum"
-import re, sys
-lines = open(sys.argv[1]).read().splitlines()
-assert "# model: consistent" in lines[:3] and "# form: improved" in lines[:3], lines[:3]
-rows = [l.split("\t") for l in lines if not l.startswith("#")]
-ok = [r for r in rows if r[-1] == "ok"]
-bad = [r for r in ok if r[-3] == "1"]; good = [r for r in ok if r[-3] == "0"]
-w = lambda r: any(c not in ("-", "torus") for c in r[-2].split(","))
-caught = sum(w(r) for r in bad); flagged = sum(w(r) for r in good)
-m = re.search(r"(\d+) bad, (\d+) of them warned \(catch ([\d.]+)%\); (\d+) good, (\d+) of them warned", [l for l in lines if l.startswith("# summary: ")][0])
-assert m and int(m.group(1)) == len(bad) and int(m.group(2)) == caught and int(m.group(4)) == len(good) and int(m.group(5)) == flagged, "summary != rows"
-assert len(bad) >= 50 and len(good) >= 50, (len(bad), len(good))
-assert caught >= 0.99 * len(bad), (caught, len(bad))
-assert flagged <= 0.25 * len(good), (flagged, len(good))
-PYEOF
+"$PY" "$T/rates.py" "$T/co.tsv" 50 0.25 "# model: consistent" "# form: improved" && ok "sweep --random 200 --seed 7 --model consistent --form improved --to orbit: $sum" "issue 27 item 5: catch >= 99 %, false flags <= 25 %" || bad "the consistent form's warnings over one orbit" "issue 27 item 5" "$sum"
