@@ -317,13 +317,7 @@ def errata(path, mathpath=None):
     math = errata_math(mathpath) if mathpath else {}
     kinds = {'equation': 'equation erratum', 'misprint': 'misprinted number', 'open': 'open question'}
     out = []
-    for line in open(path, encoding='utf-8'):
-        line = line.rstrip('\n')
-        if not line or line.startswith('#') or line.startswith('id\t'):
-            continue
-        f = line.split('\t')
-        if len(f) != 10:
-            sys.exit('report_tables: %s: a row without 10 columns' % path)
+    for f in errata_rows(path):
         ident, kind, where, covers, printed, used, evidence, test, source, reason = f
         out.append(r'\paragraph{%s} %s, %s; source: %s.' % (esc(ident), prose(where), kinds.get(kind, esc(kind)), esc(source)))
         if ident in math:
