@@ -60,14 +60,12 @@ static double det_end(double w2, void *p)
 }
 
 /* the root of det_end in [lo, hi]; NAN without a sign change */
-static double shoot(double rate, double hub, int inplane, double lo, double hi)
+/* GSL's Brent solver on F bracketed by [lo, hi], to 1e-13 in 200 steps at
+   most: the root, or NAN if it did not converge. */
+static double brent(gsl_function *F, double lo, double hi)
 {
-    bvp b = {rate * rate, hub, 0, inplane};
-    gsl_function F = {det_end, &b};
-    if (det_end(lo, &b) * det_end(hi, &b) > 0)
-        return NAN;
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(s, &F, lo, hi);
+    gsl_root_fsolver_set(s, F, lo, hi);
     int st = GSL_CONTINUE;
     double x = lo;
     for (int it = 0; it < 200 && st == GSL_CONTINUE; it++) {
@@ -77,6 +75,15 @@ static double shoot(double rate, double hub, int inplane, double lo, double hi)
     }
     gsl_root_fsolver_free(s);
     return st == GSL_SUCCESS ? x : NAN;
+}
+
+static double shoot(double rate, double hub, int inplane, double lo, double hi)
+{
+    bvp b = {rate * rate, hub, 0, inplane};
+    gsl_function F = {det_end, &b};
+    if (det_end(lo, &b) * det_end(hi, &b) > 0)
+        return NAN;
+    return brent(&F, lo, hi);
 }
 
 /* The same boundary-value problem by the compound matrix method, for rates
@@ -143,17 +150,7 @@ static double compound_first(double rate, double hub, int inplane, double hi)
     }
     if (changes != 1)
         return NAN;
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(s, &F, w[at - 1] * w[at - 1], w[at] * w[at]);
-    int st = GSL_CONTINUE;
-    double x = NAN;
-    for (int it = 0; it < 200 && st == GSL_CONTINUE; it++) {
-        gsl_root_fsolver_iterate(s);
-        x = gsl_root_fsolver_root(s);
-        st = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-13);
-    }
-    gsl_root_fsolver_free(s);
-    return st == GSL_SUCCESS ? sqrt(x) : NAN;
+    return sqrt(brent(&F, w[at - 1] * w[at - 1], w[at] * w[at]));
 }
 
 static void table(void)
